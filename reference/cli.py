@@ -1,0 +1,104 @@
+"""The ``massspring`` command: ``simulate`` here, ``grade`` from the grader package.
+
+A user's mistake (a bad scene, an unwritable output) ends with one clear message and exit
+status 2, never a traceback; a simulation that blows up ends with status 3.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+from .scene_file import INTEGRATORS, SceneError
+
+EXIT_USER_ERROR = 2
+EXIT_BLOW_UP = 3
+
+
+def _simulate_parser(sub) -> None:
+    p = sub.add_parser("simulate", help="run a scene with the reference simulator",
+                       description="Run a FOSSSim scene file with the reference simulator and print a summary. "
+                                   "With -o, write the trajectory: .bin is FOSSSim's binary format (every frame), "
+                                   ".npz holds t, x, v and the kinetic, potential and total energy per frame.")
+    p.add_argument("scene", help="scene file (.xml)")
+    p.add_argument("-o", "--output", metavar="OUT.npz|OUT.bin", help="write the trajectory here")
+    p.add_argument("--integrator", choices=INTEGRATORS, help="override the scene's integrator")
+    p.add_argument("--dt", type=float, help="override the scene's time step (seconds)")
+    p.add_argument("--duration", type=float, help="override the scene's duration (simulated seconds)")
+    p.add_argument("--every", type=int, default=1, metavar="K",
+                   help="keep every K-th frame (and the last); .npz only, since .bin needs every frame")
+    p.add_argument("--no-progress", action="store_true", help="never show a progress bar")
+    p.set_defaults(run=_run_simulate)
+
+
+def _run_simulate(args) -> int:
+    from .simulation import SimulationBlowUp, settings_for, simulate_spec
+    from .scene_file import load_scene
+    from .trajectory import TrajectoryError, format_of, open_writer
+    from .progress import progress_bar
+    from .summary import print_summary
+
+    spec = load_scene(args.scene)
+    for warning in spec.warnings:
+        print(f"warning: {warning}", file=sys.stderr)
+    settings = settings_for(spec, args.integrator, args.dt, args.duration)
+    if args.every < 1:
+        raise SceneError(f"--every {args.every}: expected a whole number >= 1")
+    writer = None
+    if args.output:
+        if format_of(args.output) == ".bin" and args.every != 1:
+            raise TrajectoryError(f"{args.output}: --every {args.every} cannot be used with .bin, "
+                                  "whose format holds every frame; write .npz instead")
+        writer = open_writer(args.output, 2 * spec.num_particles)
+    try:
+        with progress_bar(settings.steps, enabled=not args.no_progress) as progress:
+            scene, result = simulate_spec(spec, settings, writer=writer, every=args.every, progress=progress)
+    except SimulationBlowUp as exc:
+        kept = f"; the {writer.written} finite frames before it are in {args.output}" if writer else ""
+        print(f"error: {exc}{kept}", file=sys.stderr)
+        return EXIT_BLOW_UP
+    finally:
+        if writer is not None:
+            writer.close()
+    print_summary(spec, settings, scene, result, args.output)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="massspring",
+        description="Reference mass-spring simulator and grader for the course's FOSSSim milestone.")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    _simulate_parser(sub)
+    try:
+        from grader.cli import add_grade_parser
+    except ImportError:  # a build without the grader
+        pass
+    else:
+        add_grade_parser(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    from .trajectory import TrajectoryError
+
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "run", None):
+        parser.print_help()
+        return EXIT_USER_ERROR
+    try:
+        return args.run(args)
+    except (SceneError, TrajectoryError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,70 @@
+"""The live state of a simulation: what integrators step and scripts change.
+
+:class:`Scene` is what an integrator's ``step(scene, dt)`` receives, the student's
+SymplecticEuler included. Its public names are the contract:
+
+- ``x``, ``v``: flat float64 arrays of length 2N, particle i at entries 2i (x) and 2i + 1 (y);
+  integrators update them in place.
+- ``m``: flat length-2N masses, each particle's mass twice.
+- ``fixed``: one bool per particle (length N); a fixed particle never moves.
+- ``grad_u()``: a new length-2N array, gradU of all the scene's forces at (x, v). The force
+  on the system is minus it.
+
+Everything else (colours, tags, time) is there for scripts and renderers.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .scene_file import SceneSpec
+
+
+class Scene:
+    def __init__(self, spec: SceneSpec, forces: list):
+        self.spec = spec
+        self.x = spec.position.ravel().astype(np.float64)
+        self.v = spec.velocity.ravel().astype(np.float64)
+        self.m = np.repeat(spec.mass.astype(np.float64), 2)
+        self.fixed = spec.fixed.copy()
+        self.forces = list(forces)
+        self.t = 0.0
+        self.particle_tags = list(spec.particle_tags)
+        self.particle_color = spec.particle_color.copy()
+        self.edge_color = spec.edge_color.copy()
+        self.fixed_dofs = np.flatnonzero(np.repeat(self.fixed, 2))
+        self.update_masses()
+
+    @property
+    def num_particles(self) -> int:
+        return len(self.fixed)
+
+    @property
+    def tag(self) -> str:
+        return self.spec.tag
+
+    def update_masses(self) -> None:
+        """Recompute cached 1/m; call after changing ``m`` (fixed entries are 0: no acceleration)."""
+        with np.errstate(divide="ignore"):
+            inverse = 1.0 / self.m
+        inverse[self.fixed_dofs] = 0.0
+        self.inverse_mass = inverse
+
+    def grad_u(self, out: np.ndarray | None = None) -> np.ndarray:
+        """gradU of every force at the current state (into ``out`` if given)."""
+        grad = np.zeros_like(self.x) if out is None else out
+        if out is not None:
+            grad.fill(0.0)
+        for force in self.forces:
+            force.add_gradient(self.x, self.v, self.m, grad)
+        return grad
+
+    def kinetic_energy(self) -> float:
+        return 0.5 * float(np.dot(self.m * self.v, self.v))
+
+    def potential_energy(self) -> float:
+        return float(sum(force.energy(self.x, self.v, self.m) for force in self.forces))
+
+    def energies(self) -> tuple[float, float, float]:
+        """(kinetic, potential, total)."""
+        kinetic, potential = self.kinetic_energy(), self.potential_energy()
+        return kinetic, potential, kinetic + potential

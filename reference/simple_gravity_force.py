@@ -1,0 +1,25 @@
+"""Uniform gravity: every particle feels m (fx, fy); potential -sum_i m_i (fx, fy) . x_i."""
+from __future__ import annotations
+
+import numpy as np
+
+
+class SimpleGravityForce:
+    """Uniform acceleration ``(fx, fy)`` (m/s^2); arrays are flat, length 2N."""
+
+    vectorized = True
+
+    def __init__(self, fx, fy):
+        self.g = (float(fx), float(fy))
+        self._g_flat = np.zeros(0)
+
+    def _field(self, n_dofs: int) -> np.ndarray:
+        if len(self._g_flat) != n_dofs:
+            self._g_flat = np.tile(self.g, n_dofs // 2)
+        return self._g_flat
+
+    def energy(self, x, v, m) -> float:
+        return -float(np.dot(m * self._field(len(x)), x))
+
+    def add_gradient(self, x, v, m, grad) -> None:
+        grad -= m * self._field(len(x))

@@ -1,0 +1,123 @@
+"""Running a scene: the step loop, recording frames, scripts, progress, blow-up checks."""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from .components import REFERENCE, Components, build_scene
+from .scene import Scene
+from .scene_file import SceneError, SceneSpec, steps_for
+from .scripting import scene_rng, script_for
+
+INTEGRATOR_CLASSES = {"explicit-euler": "ExplicitEuler", "symplectic-euler": "SymplecticEuler"}
+
+
+class SimulationBlowUp(RuntimeError):
+    """The state became non-finite; the message says when and where."""
+
+
+@dataclass
+class RunSettings:
+    integrator: str
+    dt: float
+    duration: float
+
+    @property
+    def steps(self) -> int:
+        return steps_for(self.duration, self.dt)
+
+
+def settings_for(spec: SceneSpec, integrator: str | None = None, dt: float | None = None,
+                 duration: float | None = None) -> RunSettings:
+    """The scene's own settings, with command-line overrides; a clear error if any is missing."""
+    integrator = integrator or spec.integrator
+    dt = spec.dt if dt is None else dt
+    duration = spec.duration if duration is None else duration
+    if integrator is None or dt is None:
+        raise SceneError(f"{spec.path}: the scene has no <integrator type=... dt=...> element; add one or pass --integrator and --dt")
+    if duration is None:
+        raise SceneError(f"{spec.path}: the scene has no <duration time=...> element; add one or pass --duration")
+    if integrator not in INTEGRATOR_CLASSES:
+        raise SceneError(f"{spec.path}: integrator {integrator!r} is not available; "
+                         f"expected one of {', '.join(INTEGRATOR_CLASSES)}")
+    if not dt > 0 or not np.isfinite(dt):
+        raise SceneError(f"{spec.path}: dt = {dt} must be a finite number > 0")
+    if not duration >= 0 or not np.isfinite(duration):
+        raise SceneError(f"{spec.path}: duration = {duration} must be a finite number >= 0")
+    return RunSettings(integrator, float(dt), float(duration))
+
+
+def make_integrator(name: str, components: Components = REFERENCE):
+    return getattr(components, INTEGRATOR_CLASSES[name])()
+
+
+def recorded_steps(steps: int, every: int) -> list[int] | range:
+    """Step numbers whose state is recorded: 0, every, 2 every, ... and always the last."""
+    kept = range(0, steps + 1, every)
+    return kept if kept[-1] == steps else [*kept, steps]
+
+
+@dataclass
+class RunResult:
+    steps: int
+    frames: int
+    wall_time: float
+    energy_start: tuple[float, float, float]
+    energy_end: tuple[float, float, float]
+
+    @property
+    def relative_energy_drift(self) -> float:
+        e0, e1 = self.energy_start[2], self.energy_end[2]
+        return (e1 - e0) / abs(e0) if e0 != 0 else e1 - e0
+
+
+def check_finite(scene: Scene, step: int) -> None:
+    if np.isfinite(scene.x).all() and np.isfinite(scene.v).all():
+        return
+    bad = np.flatnonzero(~(np.isfinite(scene.x) & np.isfinite(scene.v)))[0] // 2
+    raise SimulationBlowUp(f"{scene.spec.path}: the state is not finite after step {step} "
+                           f"(particle {bad} first); the time step is probably too large for the stiffest force")
+
+
+def run(scene: Scene, integrator, settings: RunSettings, writer=None, every: int = 1,
+        progress: Callable[[int], None] | None = None) -> RunResult:
+    """Step ``scene`` ``settings.steps`` times, writing recorded frames to ``writer``."""
+    steps, dt = settings.steps, settings.dt
+    hook = script_for(scene.tag)
+    rng = scene_rng(scene) if hook else None
+    keep = set(recorded_steps(steps, every)) if writer is not None and every > 1 else None
+    energy_start = scene.energies()
+
+    def record(n: int) -> None:
+        check_finite(scene, n)
+        writer.write(scene.t, scene.x, scene.v, scene.energies() if writer.needs_energies else None)
+
+    if writer is not None:
+        record(0)
+    started = time.perf_counter()
+    with np.errstate(all="ignore"):  # a blow-up is reported by check_finite, not by warnings
+        _loop(scene, integrator.step, steps, dt, hook, rng, writer, keep, record, progress)
+    wall = time.perf_counter() - started
+    check_finite(scene, steps)
+    frames = 0 if writer is None else writer.written
+    return RunResult(steps, frames, wall, energy_start, scene.energies())
+
+
+def _loop(scene, step, steps, dt, hook, rng, writer, keep, record, progress) -> None:
+    for n in range(1, steps + 1):
+        step(scene, dt)
+        scene.t = n * dt
+        if hook is not None:
+            hook(scene, scene.t, rng)
+        if writer is not None and (keep is None or n in keep):
+            record(n)
+        if progress is not None and not n & 255:
+            progress(n)
+
+
+def simulate_spec(spec: SceneSpec, settings: RunSettings, components: Components = REFERENCE, **kwargs):
+    scene = build_scene(spec, components)
+    return scene, run(scene, make_integrator(settings.integrator, components), settings, **kwargs)
