@@ -49,11 +49,9 @@ class Scene:
         inverse[self.fixed_dofs] = 0.0
         self.inverse_mass = inverse
 
-    def grad_u(self, out: np.ndarray | None = None) -> np.ndarray:
-        """gradU of every force at the current state (into ``out`` if given)."""
-        grad = np.zeros_like(self.x) if out is None else out
-        if out is not None:
-            grad.fill(0.0)
+    def grad_u(self) -> np.ndarray:
+        """gradU of every force at the current state, as a new array."""
+        grad = np.zeros(len(self.x))  # np.zeros_like costs a microsecond more
         for force in self.forces:
             force.add_gradient(self.x, self.v, self.m, grad)
         return grad

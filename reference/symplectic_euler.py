@@ -5,20 +5,17 @@ zero acceleration and their position never changes.
 """
 from __future__ import annotations
 
-from .explicit_euler import _buffer
+from ._motion import fixed_dofs, inverse_mass
 
 
 class SymplecticEuler:
-    def __init__(self):
-        self._grad = None
-
     def step(self, scene, dt: float) -> None:
-        grad = self._grad = scene.grad_u(out=_buffer(self._grad, scene.x))
-        x, v = scene.x, scene.v
-        grad *= scene.inverse_mass  # a = -grad / m, zero on fixed particles
+        grad = scene.grad_u()
+        grad *= inverse_mass(scene)  # a = -grad / m, zero on fixed particles
         grad *= -dt
-        v += grad
-        hv = v * dt
-        if len(scene.fixed_dofs):
-            hv[scene.fixed_dofs] = 0.0
-        x += hv
+        scene.v += grad
+        hv = scene.v * dt
+        fixed = fixed_dofs(scene)
+        if len(fixed):
+            hv[fixed] = 0.0
+        scene.x += hv

@@ -1,0 +1,58 @@
+"""``massspring grade``: grade a submission folder (or the reference) against test scenes."""
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _default(name: str) -> str:
+    """A folder of the repository: beside the package when run from a clone, else in the cwd."""
+    beside = REPO / name
+    return str(beside if beside.is_dir() else Path.cwd() / name)
+
+
+def add_grade_parser(sub) -> None:
+    p = sub.add_parser("grade", help="grade a submission against the test scenes",
+                       description="Grade a student submission (a folder with spring_force.py, gravitational_force.py, "
+                                   "drag_damping_force.py, symplectic_euler.py): property checks on each class and, for "
+                                   "every test scene, the course oracle's step-by-step comparison with the reference. "
+                                   "Exit status 0 when everything passes, 1 when something fails, 2 for a usage error.")
+    p.add_argument("submission", nargs="?", help="submission folder (default: student_template/)")
+    p.add_argument("--reference", action="store_true", help="grade the reference implementation itself")
+    p.add_argument("--scenes", metavar="DIR", help="folder of test scenes (default: assets/)")
+    p.add_argument("--hidden", action="store_true", help="treat the scenes as hidden (Gradescope visibility)")
+    p.add_argument("--json", metavar="OUT.json", help="also write Gradescope's results.json")
+    p.add_argument("--verbose", "-v", action="store_true", help="list passing checks too")
+    p.add_argument("--no-free-run", action="store_true", help="skip the informative free-running comparison")
+    p.set_defaults(run=run_grade)
+
+
+def run_grade(args) -> int:
+    from reference.scene_file import SceneError
+
+    from .report import render_text, use_colour, write_json
+    from .runner import grade, reference_runs, reference_submission
+    from .submission import load_submission
+
+    scenes = args.scenes or _default("assets")
+    if not os.path.isdir(scenes):
+        raise SceneError(f"{scenes}: no such folder of scenes")
+    if args.reference:
+        submission = reference_submission()
+    else:
+        folder = args.submission or _default("student_template")
+        if not os.path.isdir(folder):
+            raise SceneError(f"{folder}: no such submission folder (expected a folder with the four .py files)")
+        submission = load_submission(folder)
+    runs, problems = reference_runs(scenes)
+    if not runs:
+        raise SceneError(f"{scenes}: no test scenes (test*.xml) found")
+    report = grade(submission, runs, hidden=args.hidden, free_run=not args.no_free_run)
+    report.notes[:0] = problems
+    if args.json:
+        write_json(report, args.json)
+    print(render_text(report, colour=use_colour(sys.stdout), verbose=args.verbose))
+    return 0 if report.score >= report.max_score - 1e-9 else 1

@@ -1,0 +1,171 @@
+"""Grading one submission: property checks and scene checks, each attributed to one component.
+
+Each scene is run once per student component it exercises, with that component swapped in
+and the reference for the rest, so a wrong SpringForce costs points only in SpringForce.
+A component whose file is missing or broken scores zero through one "load" result, and
+is never replaced by the reference; the other components are graded in full.
+"""
+from __future__ import annotations
+
+import glob
+import multiprocessing
+import os
+import time
+from pathlib import Path
+
+from reference.components import REFERENCE, STUDENT_COMPONENTS, Components, force_kinds
+from reference.scene_file import SceneError, load_scene
+
+from .force_checks import FORCE_CHECKS
+from .guard import FAILED, TIMED_OUT, Outcome, guarded
+from .integrator_checks import INTEGRATOR_CHECKS
+from .results import CheckResult, GradeReport, assign_points, load_weights
+from .scene_checks import ReferenceRun, compare_steps, free_run_divergence, reference_run, scene_name
+from .submission import Submission, load_submission
+
+PROPERTY_CHECKS = {**FORCE_CHECKS, **INTEGRATOR_CHECKS}
+PROPERTY_LIMIT = 5.0  # seconds per property check (a correct one takes about 0.1 s)
+SCENE_LIMIT_PER_STEP = 0.01  # seconds per graded step, on top of SCENE_LIMIT_BASE
+SCENE_LIMIT_BASE = 20.0
+
+
+def components_exercised(run: ReferenceRun) -> list[str]:
+    kinds = [k for k in force_kinds(run.spec) if k in STUDENT_COMPONENTS]
+    if run.spec.integrator == "symplectic-euler":
+        kinds.append("SymplecticEuler")
+    return kinds
+
+
+def find_scenes(folder: str | os.PathLike) -> list[str]:
+    """Test scenes under ``folder``: every testNN*.xml, in a stable order."""
+    return sorted(glob.glob(os.path.join(os.fspath(folder), "**", "test*.xml"), recursive=True))
+
+
+def reference_runs(folder, names_root=None) -> tuple[list[ReferenceRun], list[str]]:
+    """Reference trajectories of the scenes in ``folder``; unreadable scenes are reported, not fatal."""
+    runs, problems = [], []
+    root = names_root or folder
+    for path in find_scenes(folder):
+        try:
+            spec = load_scene(path)
+            runs.append(reference_run(scene_name(path, root), spec))
+        except SceneError as exc:
+            problems.append(f"scene skipped: {exc}")
+    return runs, problems
+
+
+def reference_submission() -> Submission:
+    return Submission(folder=Path(__file__).resolve().parents[1] / "reference",
+                      classes={c: getattr(REFERENCE, c) for c in STUDENT_COMPONENTS})
+
+
+def grade(submission: Submission, runs: list[ReferenceRun], hidden: bool = False,
+          free_run: bool = True) -> GradeReport:
+    started = time.perf_counter()
+    weights = load_weights()
+    visibility = weights["visibility"]
+    results: list[CheckResult] = []
+    folder = submission.folder
+    free_runs = _start_free_runs(submission, runs, folder) if free_run else None
+    for component in STUDENT_COMPONENTS:
+        if component not in submission.classes:
+            message = submission.errors.get(component, f"{component} was not loaded")
+            results.append(CheckResult(component, "load", "load", Outcome(FAILED, message + "; this part scores 0",
+                                                                           submission.output.get(component, ""))))
+            continue
+        cls = submission.classes[component]
+        hung: list[str] = []  # after one time-out, a component's other checks are not run
+
+        def run_guarded(name: str, fn, limit: float) -> Outcome:
+            if hung:
+                return Outcome(TIMED_OUT, f"not run: {component} already timed out in {hung[0]}")
+            outcome = guarded(fn, limit, folder)
+            if outcome.status == TIMED_OUT:
+                hung.append(name)
+            return outcome
+
+        for check in PROPERTY_CHECKS[component]:
+            outcome = run_guarded(check.__name__, lambda: check(cls, component), PROPERTY_LIMIT)
+            results.append(CheckResult(component, check.__name__, "property", outcome,
+                                       visibility=visibility["properties"]))
+        candidate = REFERENCE.with_(**{component: cls})
+        for run in runs:
+            if component not in components_exercised(run):
+                continue
+            info: dict = {}
+            limit = SCENE_LIMIT_BASE + SCENE_LIMIT_PER_STEP * run.graded_steps
+
+            def check(run=run, info=info):
+                info.update(compare_steps(run, candidate, f"{component} in {run.name}"))
+            outcome = run_guarded(f"scene {run.name}", check, limit)
+            if outcome.passed and info.get("note"):
+                outcome.message = info["note"]
+            results.append(CheckResult(component, f"scene {run.name}", "scene", outcome,
+                                       visibility=visibility["hidden_scenes" if hidden else "public_scenes"], info=info))
+    assign_points(results, weights)
+    report = GradeReport(str(folder), results)
+    if free_run:
+        report.notes += free_runs()
+    report.seconds = time.perf_counter() - started
+    return report
+
+
+FREE_RUN_REPORT_ABOVE = 1e-9  # distances below this are round-off and not listed one by one
+
+
+def _free_runs(submission: Submission, runs: list[ReferenceRun], folder) -> list[str]:
+    """All of the student's components together, free-running (informative, not scored)."""
+    close, notes = 0, []
+    for run in runs:
+        needed = components_exercised(run)
+        if not needed or any(c not in submission.classes for c in needed):
+            continue
+        together = REFERENCE.with_(**{c: submission.classes[c] for c in needed})
+        value: list[float] = []
+        outcome = guarded(lambda: value.append(free_run_divergence(run, together)),
+                          SCENE_LIMIT_BASE + SCENE_LIMIT_PER_STEP * run.graded_steps, folder)
+        if not outcome.passed:
+            continue  # the scored checks already say what is wrong
+        if value[0] <= FREE_RUN_REPORT_ABOVE:
+            close += 1
+        else:
+            notes.append(f"{run.name}: running freely with your {', '.join(needed)}, the largest distance "
+                         f"to the reference is {value[0]:.3g} (chaotic scenes drift even when every step is right)")
+    if close:
+        notes.insert(0, f"free-running: {close} scene(s) stay within {FREE_RUN_REPORT_ABOVE:g} of the reference")
+    return notes
+
+
+_PENDING = None  # what a forked free-run worker reads (inherited, not pickled)
+
+
+def _pending_free_runs() -> list[str]:
+    return _free_runs(*_PENDING)
+
+
+def _start_free_runs(submission: Submission, runs: list[ReferenceRun], folder):
+    """Start the free runs on the second core (a forked process); returns a function giving
+    their notes. Without fork they run when asked, here."""
+    global _PENDING
+    if "fork" not in multiprocessing.get_all_start_methods():
+        return lambda: _free_runs(submission, runs, folder)
+    _PENDING = (submission, runs, folder)
+    pool = multiprocessing.get_context("fork").Pool(1)
+    pending = pool.apply_async(_pending_free_runs)
+    _PENDING = None
+
+    def finish() -> list[str]:
+        try:
+            return pending.get(timeout=SCENE_LIMIT_BASE * 10)
+        except Exception as exc:  # the worker died or hung: informative only, so say so
+            return [f"free-running comparison not available ({type(exc).__name__})"]
+        finally:
+            pool.terminate()
+    return finish
+
+
+def grade_folder(folder, scenes_folder, hidden: bool = False) -> GradeReport:
+    runs, problems = reference_runs(scenes_folder)
+    report = grade(load_submission(folder), runs, hidden)
+    report.notes[:0] = problems
+    return report

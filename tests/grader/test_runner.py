@@ -1,0 +1,125 @@
+"""The whole grader on the broken-submission corpus: each bug costs points in exactly the
+component it breaks, through the check meant to catch it, with a message naming the problem.
+
+Scenes are the bundled ones with at most MAX_STEPS steps, so the suite stays quick; the
+cantilever and pendulum are graded in test_reference_scores_full_marks_on_every_scene.
+"""
+import json
+
+import pytest
+
+from grader.guard import NOT_IMPLEMENTED, TIMED_OUT
+from grader.runner import components_exercised, grade, reference_runs, reference_submission
+from grader.submission import load_submission
+from reference.components import STUDENT_COMPONENTS
+from tests.conftest import SUBMISSIONS
+
+MAX_STEPS = 1000
+REPO = SUBMISSIONS.parents[1]
+
+
+@pytest.fixture(scope="session")
+def all_runs():
+    runs, problems = reference_runs(REPO / "assets")
+    assert not problems
+    return runs
+
+
+@pytest.fixture(scope="session")
+def runs(all_runs):
+    return [r for r in all_runs if r.steps <= MAX_STEPS]
+
+
+def corpus(crash=None):
+    for folder in sorted(SUBMISSIONS.iterdir()):
+        path = folder / "expected.json"
+        if path.is_file():
+            expected = json.loads(path.read_text())
+            if crash is None or bool(expected.get("crash")) == crash:
+                yield pytest.param(folder, expected, id=folder.name)
+
+
+def scores(report):
+    return {c: report.component_score(c) for c in STUDENT_COMPONENTS}
+
+
+def test_reference_scores_full_marks_on_every_scene(all_runs):
+    report = grade(reference_submission(), all_runs, free_run=False)
+    failed = [(r.name, r.outcome.message) for r in report.results if not r.outcome.passed]
+    assert failed == []
+    assert report.score == pytest.approx(100.0)
+
+
+def test_correct_solution_scores_full_marks(runs):
+    report = grade(load_submission(SUBMISSIONS / "correct"), runs)
+    assert [(r.name, r.outcome.message) for r in report.results if not r.outcome.passed] == []
+    assert report.score == pytest.approx(report.max_score) == pytest.approx(100.0)
+    assert report.notes and "free-running" in report.notes[0]
+
+
+def test_unedited_template_grades_cleanly_to_zero(runs):
+    report = grade(load_submission(REPO / "student_template"), runs, free_run=False)
+    assert report.score == 0.0
+    assert {r.outcome.status for r in report.results} == {NOT_IMPLEMENTED}
+    assert all("not implemented yet" in r.outcome.message for r in report.results)
+
+
+@pytest.mark.parametrize("folder,expected", corpus(crash=False))
+def test_bug_costs_points_only_in_its_component(runs, folder, expected):
+    report = grade(load_submission(folder), runs, free_run=False)
+    broken = expected["component"]
+    for component, (got, out_of) in scores(report).items():
+        if component == broken:
+            assert got < out_of, f"{folder.name}: {broken} kept full marks"
+        else:
+            assert got == pytest.approx(out_of), f"{folder.name} cost points in {component}"
+    failed = [r for r in report.results if r.component == broken and not r.outcome.passed]
+    failed_checks = {r.name for r in failed}
+    assert failed_checks & set(expected["checks"]), (folder.name, failed_checks)
+    assert any(expected["message"] in r.outcome.message for r in failed), folder.name
+
+
+def test_scene_failure_names_step_particle_and_forces(runs):
+    report = grade(load_submission(SUBMISSIONS / "spring_sign_flipped"), runs, free_run=False)
+    scene = next(r for r in report.results if r.kind == "scene" and not r.outcome.passed)
+    message = scene.outcome.message
+    assert "step 1 " in message and "particle" in message and "spring" in message
+    assert "expected" in message and "got" in message
+
+
+def test_scene_check_attributes_each_component(runs, all_runs):
+    """A scene with springs and symplectic Euler is run once for each of the two."""
+    report = grade(reference_submission(), runs, free_run=False)
+    name = "scene SpringTests/test00symplectic"
+    assert {r.component for r in report.results if r.name == name} == {"SpringForce", "SymplecticEuler"}
+    run = next(r for r in all_runs if r.name == "GravityTests/test00explicit")
+    assert components_exercised(run) == ["GravitationalForce"]
+
+
+@pytest.mark.parametrize("name", ["syntax_error", "wrong_class_name"])
+def test_unloadable_file_scores_zero_for_its_component_only(runs, name):
+    expected = json.loads((SUBMISSIONS / name / "expected.json").read_text())
+    report = grade(load_submission(SUBMISSIONS / name), runs, free_run=False)
+    got = scores(report)
+    assert got[expected["component"]][0] == 0
+    load = next(r for r in report.results if r.kind == "load")
+    assert expected["message"] in load.outcome.message
+    assert sum(g for g, _ in got.values()) == pytest.approx(100 - got[expected["component"]][1])
+
+
+def test_crashing_submissions_never_break_the_grader(runs):
+    short = [r for r in runs if r.steps <= 200][:4]
+    for name in ("raises_in_method", "returns_nan", "endless_loop", "prints_megabytes"):
+        expected = json.loads((SUBMISSIONS / name / "expected.json").read_text())
+        report = grade(load_submission(SUBMISSIONS / name), short, free_run=False)
+        mine = [r for r in report.results if r.component == expected["component"]]
+        if expected.get("expect_pass"):
+            assert all(r.outcome.passed for r in mine), name
+            assert any(expected["message"] in r.outcome.output for r in mine), name
+            assert max(len(r.outcome.output) for r in mine) < 10_000
+        else:
+            assert any(expected["message"] in r.outcome.message for r in mine if not r.outcome.passed), name
+        if name == "endless_loop":  # one time-out, then the component's other checks are skipped
+            assert sum(r.outcome.status == TIMED_OUT and "not run" not in r.outcome.message for r in mine) == 1
+        others = [r for r in report.results if r.component != expected["component"]]
+        assert all(r.outcome.passed for r in others), name
