@@ -13,6 +13,8 @@ from dataclasses import dataclass, replace
 from .drag_damping_force import DragDampingForce
 from .explicit_euler import ExplicitEuler
 from .gravitational_force import GravitationalForce
+from .implicit_euler import ImplicitEuler
+from .linearized_implicit_euler import LinearizedImplicitEuler
 from .scene import Scene
 from .scene_file import SceneSpec
 from .simple_gravity_force import SimpleGravityForce
@@ -30,6 +32,8 @@ class Components:
     SimpleGravityForce: type = SimpleGravityForce
     ExplicitEuler: type = ExplicitEuler
     SymplecticEuler: type = SymplecticEuler
+    LinearizedImplicitEuler: type = LinearizedImplicitEuler
+    ImplicitEuler: type = ImplicitEuler
 
     def with_(self, **classes) -> "Components":
         return replace(self, **classes)

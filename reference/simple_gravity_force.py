@@ -1,4 +1,7 @@
-"""Uniform gravity: every particle feels m (fx, fy); potential -sum_i m_i (fx, fy) . x_i."""
+"""Uniform gravity: every particle feels m (fx, fy); potential -sum_i m_i (fx, fy) . x_i.
+
+The force is constant, so both Jacobians (for the implicit integrators) are zero.
+"""
 from __future__ import annotations
 
 import numpy as np
@@ -23,3 +26,9 @@ class SimpleGravityForce:
 
     def add_gradient(self, x, v, m, grad) -> None:
         grad -= m * self._field(len(x))
+
+    def add_jacobian_x(self, x, v, m, J) -> None:
+        """The force is constant in x: adds nothing."""
+
+    def add_jacobian_v(self, x, v, m, J) -> None:
+        """The force is constant in v: adds nothing."""

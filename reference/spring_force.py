@@ -7,6 +7,19 @@ l = |x_i - x_j| and n = (x_i - x_j) / l:
   (and minus that for x_j);
 - internal damping, a force -b (n . (v_i - v_j)) n on i and the opposite on j. It has no
   potential, so gradU gets minus the force: +b (n . (v_i - v_j)) n for i.
+
+Jacobians (for the implicit integrators). With d = x_i - x_j, w = v_i - v_j, p = n . w and
+dn/dd = (I - n n^T) / l, the force on i is F_i = -k (l - l0) n - b p n and F_j = -F_i. Its
+2x2 block B = dF_i/dd is:
+
+- elastic: -k [n n^T + (l - l0)/l (I - n n^T)] = -k [(1 - l0/l) I + (l0/l) n n^T]
+  (symmetric);
+- damping, through n: -(b/l) [n w^T (I - n n^T) + p (I - n n^T)] = -(b/l) [n w^T + p (I - 2 n n^T)]
+  (not symmetric);
+- so dF_i/dd = (-k (1 - l0/l) - b p / l) I + (-k l0/l + 2 b p / l) n n^T - (b/l) n w^T;
+- with respect to the velocities: dF_i/dw = -b n n^T.
+
+dF/dx of the pair is [[B, -B], [-B, B]] over (x_i, x_j), and dF/dv likewise with -b n n^T.
 """
 from __future__ import annotations
 
@@ -53,3 +66,37 @@ class SpringForce:
             c += power
         d *= c
         self._pairs.scatter(grad, d)
+
+    def add_jacobian_x(self, x, v, m, J) -> None:
+        """Add dF/dx (elastic and damping parts; see the module docstring) into ``J``.
+
+        ``J`` is a :class:`reference.jacobian.Jacobian` for the 2N x 2N matrix, state layout.
+        """
+        d = self._pairs.difference(x)
+        l = PairIncidence.length(d)
+        n = d / l
+        nn = n[:, None, :] * n[None, :, :]  # (2, 2, S): n n^T per spring
+        ratio = self.l0 / l
+        identity = -self.k * (1.0 - ratio)  # coefficient of I
+        outer = -self.k * ratio  # coefficient of n n^T
+        if self._damped:
+            w = self._pairs.difference(v)
+            b_l = self.b / l
+            b_p_l = b_l * (n[0] * w[0] + n[1] * w[1])
+            identity -= b_p_l
+            outer += 2.0 * b_p_l
+            block = outer * nn
+            block -= b_l * n[:, None, :] * w[None, :, :]
+        else:
+            block = outer * nn
+        block[0, 0] += identity
+        block[1, 1] += identity
+        self._pairs.add_blocks(J, block)
+
+    def add_jacobian_v(self, x, v, m, J) -> None:
+        """Add dF/dv = -b n n^T per spring (as a pair block) into ``J``; nothing if undamped."""
+        if not self._damped:
+            return
+        d = self._pairs.difference(x)
+        n = d / PairIncidence.length(d)
+        self._pairs.add_blocks(J, -self.b * n[:, None, :] * n[None, :, :])
