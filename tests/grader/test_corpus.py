@@ -1,0 +1,46 @@
+"""The broken-submission corpus itself: well-formed, one bug per folder, enough of them."""
+import json
+from pathlib import Path
+
+from grader.force_checks import FORCE_CHECKS
+from grader.integrator_checks import INTEGRATOR_CHECKS
+from grader.submission import FILES
+
+SUBMISSIONS = Path(__file__).resolve().parents[2] / "tests" / "submissions"
+ALL_CHECKS = {**FORCE_CHECKS, **INTEGRATOR_CHECKS}
+CRASHES = {"syntax_error", "wrong_class_name", "raises_in_method", "returns_nan", "endless_loop",
+           "prints_megabytes"}
+
+
+def corpus():
+    for folder in sorted(SUBMISSIONS.iterdir()):
+        if (folder / "expected.json").is_file():
+            yield folder, json.loads((folder / "expected.json").read_text())
+
+
+def test_expected_json_is_well_formed():
+    for folder, exp in corpus():
+        assert exp["component"] in FILES, folder.name
+        assert isinstance(exp["message"], str) and exp["message"], folder.name
+        assert isinstance(exp["bug"], str) and exp["bug"], folder.name
+        names = {check.__name__ for check in ALL_CHECKS[exp["component"]]}
+        assert set(exp["checks"]) <= names, (folder.name, set(exp["checks"]) - names)
+        assert bool(exp["checks"]) != bool(exp.get("crash")), folder.name
+
+
+def test_each_broken_submission_changes_only_its_component_file():
+    """So every other component is byte-identical to the correct solution."""
+    correct = SUBMISSIONS / "correct"
+    for folder, exp in corpus():
+        assert sorted(p.name for p in folder.glob("*.py")) == sorted(FILES.values()), folder.name
+        changed = [f for f in FILES.values() if (folder / f).read_text() != (correct / f).read_text()]
+        assert changed == [FILES[exp["component"]]], (folder.name, changed)
+
+
+def test_corpus_is_big_enough():
+    names = {folder.name: exp for folder, exp in corpus()}
+    assert CRASHES <= {n for n, exp in names.items() if exp.get("crash")}
+    broken = [n for n, exp in names.items() if not exp.get("crash")]
+    assert len(broken) >= 18
+    for component in FILES:  # every component has bugs to catch
+        assert any(names[n]["component"] == component for n in broken), component
