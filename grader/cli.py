@@ -14,7 +14,7 @@ def _default(name: str) -> str:
     return str(beside if beside.is_dir() else Path.cwd() / name)
 
 
-def add_grade_parser(sub) -> None:
+def add_parsers(sub) -> None:
     p = sub.add_parser("grade", help="grade a submission against the test scenes",
                        description="Grade a student submission (a folder with spring_force.py, gravitational_force.py, "
                                    "drag_damping_force.py, symplectic_euler.py): property checks on each class and, for "

@@ -60,14 +60,15 @@ def reference_submission() -> Submission:
 
 
 def grade(submission: Submission, runs: list[ReferenceRun], hidden: bool = False,
-          free_run: bool = True) -> GradeReport:
+          free_run: bool = True, components: tuple[str, ...] = STUDENT_COMPONENTS) -> GradeReport:
+    """Grade ``components`` of ``submission`` (all four unless told) on ``runs``."""
     started = time.perf_counter()
     weights = load_weights()
     visibility = weights["visibility"]
     results: list[CheckResult] = []
     folder = submission.folder
     free_runs = _start_free_runs(submission, runs, folder) if free_run else None
-    for component in STUDENT_COMPONENTS:
+    for component in components:
         if component not in submission.classes:
             message = submission.errors.get(component, f"{component} was not loaded")
             results.append(CheckResult(component, "load", "load", Outcome(FAILED, message + "; this part scores 0",
