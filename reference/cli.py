@@ -1,4 +1,4 @@
-"""The ``massspring`` command: ``simulate`` here, ``grade`` from the grader package.
+"""The ``massspring`` command: ``simulate`` here, the other subcommands from COMMAND_MODULES.
 
 A user's mistake (a bad scene, an unwritable output) ends with one clear message and exit
 status 2, never a traceback; a simulation that blows up ends with status 3.
@@ -6,6 +6,7 @@ status 2, never a traceback; a simulation that blows up ends with status 3.
 from __future__ import annotations
 
 import argparse
+import importlib
 import os
 import sys
 
@@ -13,6 +14,9 @@ from .scene_file import INTEGRATORS, SceneError
 
 EXIT_USER_ERROR = 2
 EXIT_BLOW_UP = 3
+# Each module adds its subcommands with ``add_parsers(sub)`` and imports its heavy parts
+# only when its command runs, so ``massspring simulate`` starts as fast as it can.
+COMMAND_MODULES = ("grader.cli",)
 
 
 def _simulate_parser(sub) -> None:
@@ -70,12 +74,14 @@ def build_parser() -> argparse.ArgumentParser:
         description="Reference mass-spring simulator and grader for the course's FOSSSim milestone.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     _simulate_parser(sub)
-    try:
-        from grader.cli import add_grade_parser
-    except ImportError:  # a build without the grader
-        pass
-    else:
-        add_grade_parser(sub)
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name != name:  # a real import error inside the module: let it show
+                raise
+            continue  # a build without that part (a student handout has no instructor tools)
+        module.add_parsers(sub)
     return parser
 
 
