@@ -191,13 +191,17 @@ class _Reader:
             raise self.fail(tag, index, f"attribute '{name}' is {text!r}; expected {expected}") from None
         if kind is float and not math.isfinite(value):
             raise self.fail(tag, index, f"attribute '{name}' is {text!r}; expected {expected}")
+        if kind is int and not -2**63 <= value < 2**63:  # Python accepts it, numpy's int64 does not
+            raise self.fail(tag, index, f"attribute '{name}' is {text!r}; expected a whole number "
+                                        f"between {-2**63} and {2**63 - 1}")
         return value
 
     def index(self, tag: str, name: str, values: np.ndarray, count: int, what: str) -> None:
         bad = np.flatnonzero((values < 0) | (values >= count))
         if len(bad):
+            valid = f"indices 0 to {count - 1}" if count else "so no index is valid"
             raise self.fail(tag, int(bad[0]), f"attribute '{name}' = {values[bad[0]]} is not a valid {what} index; "
-                                              f"the scene has {count} {what}(s), indices 0 to {count - 1}")
+                                              f"the scene has {count} {what}(s), {valid}")
 
     def first_bad(self, tag: str, bad: np.ndarray, message) -> None:
         """Raise for the first element flagged in ``bad`` (a boolean mask), if any."""
@@ -268,7 +272,7 @@ def parse_scene(data: bytes, path: str = "<scene>") -> SceneSpec:
 
 def _read_settings(r: _Reader, spec: SceneSpec) -> None:
     if r.single("description"):
-        spec.description = r.groups["description"][-1].get("text") or ""
+        spec.description = r.attribute("description", "text", str, only=len(r.groups["description"]) - 1)[0]
     if r.single("scenetag"):
         spec.tag = r.attribute("scenetag", "tag", str, only=len(r.groups["scenetag"]) - 1)[0].strip()
     if r.single("duration"):
@@ -303,7 +307,8 @@ def _read_particles(r: _Reader, spec: SceneSpec) -> None:
                 lambda i: f"attribute 'fixed' = {fixed[i]}; expected 0 (free) or 1 (fixed)")
     spec.fixed = fixed.astype(bool)
     r.first_bad("particle", ~spec.fixed & (spec.mass <= 0),
-                lambda i: f"(particle {i}) has mass m = {spec.mass[i]}; a free particle needs m > 0")
+                lambda i: f"(particle {i}) attribute 'm' = {spec.mass[i]}; a free particle needs a mass m > 0 "
+                          "(only a fixed particle may have m <= 0)")
     spec.particle_radius = get("radius")
     spec.particle_tags = [t.strip() for t in get("tag", str)]
     spec.particle_color = np.tile(DEFAULT_PARTICLE_COLOR, (spec.num_particles, 1))
@@ -323,8 +328,8 @@ def _read_edges_and_springs(r: _Reader, spec: SceneSpec) -> None:
     r.index("springforce", "edge", edge, len(spec.edges), "edge")
     ends = spec.edges[edge]
     r.first_bad("springforce", ends[:, 0] == ends[:, 1],
-                lambda s: f"acts on edge {edge[s]}, whose two ends are the same particle {ends[s, 0]}; "
-                          "a spring needs two different particles")
+                lambda s: f"attribute 'edge' = {edge[s]} names an edge whose two ends are the same particle "
+                          f"{ends[s, 0]}; a spring needs two different particles")
     spec.spring_edge = edge.astype(np.intp)
     spec.spring_k = r.attribute("springforce", "k", float)
     spec.spring_l0 = r.attribute("springforce", "l0", float)
@@ -347,7 +352,7 @@ def _read_other_forces(r: _Reader, spec: SceneSpec) -> None:
         r.index("gravitationalforce", "i", i, spec.num_particles, "particle")
         r.index("gravitationalforce", "j", j, spec.num_particles, "particle")
         r.first_bad("gravitationalforce", i == j,
-                    lambda p: f"joins particle {i[p]} to itself; gravitation needs two different particles")
+                    lambda p: f"attributes 'i' and 'j' are both {i[p]}; gravitation needs two different particles")
         spec.gravitation_pairs = np.stack([i, j], axis=1).astype(np.intp)
         spec.gravitation_G = r.attribute("gravitationalforce", "G", float)
 

@@ -12,7 +12,8 @@ from .scene import Scene
 from .scene_file import SceneError, SceneSpec, steps_for
 from .scripting import scene_rng, script_for
 
-INTEGRATOR_CLASSES = {"explicit-euler": "ExplicitEuler", "symplectic-euler": "SymplecticEuler"}
+INTEGRATOR_CLASSES = {"explicit-euler": "ExplicitEuler", "symplectic-euler": "SymplecticEuler",
+                      "linearized-implicit-euler": "LinearizedImplicitEuler", "implicit-euler": "ImplicitEuler"}
 
 
 class SimulationBlowUp(RuntimeError):
@@ -74,11 +75,14 @@ class RunResult:
         return (e1 - e0) / abs(e0) if e0 != 0 else e1 - e0
 
 
-def check_finite(scene: Scene, step: int) -> None:
+def check_finite(scene: Scene, step: int, last_finite: int | None = None) -> None:
+    """Raise SimulationBlowUp unless the state is finite; ``last_finite`` is the last step known to be."""
     if np.isfinite(scene.x).all() and np.isfinite(scene.v).all():
         return
     bad = np.flatnonzero(~(np.isfinite(scene.x) & np.isfinite(scene.v)))[0] // 2
-    raise SimulationBlowUp(f"{scene.spec.path}: the state is not finite after step {step} "
+    when = (f"became non-finite between step {last_finite} and step {step}"
+            if last_finite is not None and last_finite < step - 1 else f"is not finite after step {step}")
+    raise SimulationBlowUp(f"{scene.spec.path}: the state {when} "
                            f"(particle {bad} first); the time step is probably too large for the stiffest force")
 
 
@@ -91,22 +95,29 @@ def run(scene: Scene, integrator, settings: RunSettings, writer=None, every: int
     keep = set(recorded_steps(steps, every)) if writer is not None and every > 1 else None
     energy_start = scene.energies()
 
+    checked = [0]  # the last step whose state was found finite
+
+    def check(n: int) -> None:
+        check_finite(scene, n, checked[0])
+        checked[0] = n
+
     def record(n: int) -> None:
-        check_finite(scene, n)
+        check(n)
         writer.write(scene.t, scene.x, scene.v, scene.energies() if writer.needs_energies else None)
 
+    check_finite(scene, 0)
     if writer is not None:
         record(0)
     started = time.perf_counter()
     with np.errstate(all="ignore"):  # a blow-up is reported by check_finite, not by warnings
-        _loop(scene, integrator.step, steps, dt, hook, rng, writer, keep, record, progress)
+        _loop(scene, integrator.step, steps, dt, hook, rng, writer, keep, record, check, progress)
     wall = time.perf_counter() - started
-    check_finite(scene, steps)
+    check(steps)
     frames = 0 if writer is None else writer.written
     return RunResult(steps, frames, wall, energy_start, scene.energies())
 
 
-def _loop(scene, step, steps, dt, hook, rng, writer, keep, record, progress) -> None:
+def _loop(scene, step, steps, dt, hook, rng, writer, keep, record, check, progress) -> None:
     for n in range(1, steps + 1):
         step(scene, dt)
         scene.t = n * dt
@@ -114,6 +125,8 @@ def _loop(scene, step, steps, dt, hook, rng, writer, keep, record, progress) -> 
             hook(scene, scene.t, rng)
         if writer is not None and (keep is None or n in keep):
             record(n)
+        elif not n & 255:  # unrecorded steps: a cheap look every 256 steps stops a blow-up early
+            check(n)
         if progress is not None and not n & 255:
             progress(n)
 
