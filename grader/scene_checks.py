@@ -27,7 +27,7 @@ from .check_failed import CheckFailed
 
 MAX_RESIDUAL = 1e-10
 MAX_ACCUMULATED = 1e-6
-MAGNITUDE_LIMIT = 1e6
+MAGNITUDE_LIMIT = 1e3  # beyond it, round-off alone (eps * |x| * stiffness) nears the 1e-10 tolerance
 
 
 @dataclass
