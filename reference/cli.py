@@ -16,7 +16,7 @@ EXIT_USER_ERROR = 2
 EXIT_BLOW_UP = 3
 # Each module adds its subcommands with ``add_parsers(sub)`` and imports its heavy parts
 # only when its command runs, so ``massspring simulate`` starts as fast as it can.
-COMMAND_MODULES = ("grader.cli",)
+COMMAND_MODULES = ("grader.cli", "reference.render.cli")
 
 
 def _simulate_parser(sub) -> None:

@@ -9,24 +9,51 @@
 The callback gets the live :class:`~reference.scene.Scene` (positions, velocities, particle
 tags, colours), the time after the step, and a numpy Generator seeded from the scene file,
 so a scripted run is reproducible.
+
+Bundled scripts live in :mod:`reference.scripts`, one module per scene (e.g.
+``particle_fountain`` for ``assets/ParticleFountain.xml``). :func:`script_for` imports that
+package the first time it is asked for a tag, so a scene finds its bundled script without
+the user importing anything. A script registered by the user for the same tag wins.
 """
 from __future__ import annotations
 
 import hashlib
+import importlib
 from typing import Callable
 
 import numpy as np
 
 ScriptFn = Callable[[object, float, np.random.Generator], None]
 _SCRIPTS: dict[str, ScriptFn] = {}
+_BUNDLED = __package__ + ".scripts"
+_bundled_loaded = False
+_loading_bundled = False
 
 
 def script(tag: str) -> Callable[[ScriptFn], ScriptFn]:
     """Register ``fn`` to run after every step of scenes whose <scenetag> is ``tag``."""
     def register(fn: ScriptFn) -> ScriptFn:
+        if _loading_bundled and tag in _SCRIPTS:
+            return fn  # a bundled script never replaces one the user registered first
         _SCRIPTS[tag] = fn
         return fn
     return register
+
+
+def _load_bundled() -> None:
+    """Import :mod:`reference.scripts` (which registers the bundled scripts) once."""
+    global _bundled_loaded, _loading_bundled
+    if _bundled_loaded:
+        return
+    _bundled_loaded = _loading_bundled = True
+    try:
+        importlib.import_module(_BUNDLED)
+    except ModuleNotFoundError as exc:
+        if exc.name != _BUNDLED:  # a real import error inside a bundled script: let it show
+            raise
+        # a build without bundled scripts (e.g. a student handout): nothing to register
+    finally:
+        _loading_bundled = False
 
 
 def unregister(tag: str) -> None:
@@ -34,7 +61,11 @@ def unregister(tag: str) -> None:
 
 
 def script_for(tag: str) -> ScriptFn | None:
-    return _SCRIPTS.get(tag) if tag else None
+    """The script registered for ``tag`` (bundled scripts included), or None."""
+    if not tag:
+        return None
+    _load_bundled()
+    return _SCRIPTS.get(tag)
 
 
 def scene_rng(scene) -> np.random.Generator:
