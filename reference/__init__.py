@@ -3,6 +3,8 @@
 Modules, one concept each: ``scene_file`` (reading scenes), ``scene`` (live state),
 ``components`` (which class implements each part; building a scene's forces), the forces
 (``spring_force``, ``gravitational_force``, ``drag_damping_force``, ``simple_gravity_force``),
-the integrators (``explicit_euler``, ``symplectic_euler``), ``simulation`` (the step loop),
-``trajectory`` (.bin and .npz files), ``scripting`` (per-tag callbacks) and ``cli``.
+the integrators (``explicit_euler``, ``symplectic_euler``, ``linearized_implicit_euler``,
+``implicit_euler``, with ``jacobian`` assembling their systems), ``simulation`` (the step
+loop), ``trajectory`` (.bin and .npz files), ``scripting`` and ``scripts`` (per-tag
+callbacks), ``render`` (pictures, movies, plots) and ``cli``.
 """
