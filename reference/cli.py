@@ -16,7 +16,7 @@ EXIT_USER_ERROR = 2
 EXIT_BLOW_UP = 3
 # Each module adds its subcommands with ``add_parsers(sub)`` and imports its heavy parts
 # only when its command runs, so ``massspring simulate`` starts as fast as it can.
-COMMAND_MODULES = ("grader.cli", "reference.render.cli")
+COMMAND_MODULES = ("grader.cli", "reference.render.cli", "reference.bench.cli", "grader.instructor_cli")
 
 
 def _simulate_parser(sub) -> None:
@@ -36,6 +36,7 @@ def _simulate_parser(sub) -> None:
 
 
 def _run_simulate(args) -> int:
+    from .implicit_euler import NewtonDidNotConverge
     from .simulation import SimulationBlowUp, settings_for, simulate_spec
     from .scene_file import load_scene
     from .trajectory import TrajectoryError, format_of, open_writer
@@ -57,7 +58,7 @@ def _run_simulate(args) -> int:
     try:
         with progress_bar(settings.steps, enabled=not args.no_progress) as progress:
             scene, result = simulate_spec(spec, settings, writer=writer, every=args.every, progress=progress)
-    except SimulationBlowUp as exc:
+    except (SimulationBlowUp, NewtonDidNotConverge) as exc:
         kept = f"; the {writer.written} finite frames before it are in {args.output}" if writer else ""
         print(f"error: {exc}{kept}", file=sys.stderr)
         return EXIT_BLOW_UP

@@ -57,7 +57,7 @@ class Scene:
         return grad
 
     def kinetic_energy(self) -> float:
-        return 0.5 * float(np.dot(self.m * self.v, self.v))
+        return 0.5 * float((self.m * self.v * self.v).sum())  # not np.dot: threaded BLAS stalls on a busy machine
 
     def potential_energy(self) -> float:
         return float(sum(force.energy(self.x, self.v, self.m) for force in self.forces))

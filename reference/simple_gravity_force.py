@@ -22,7 +22,7 @@ class SimpleGravityForce:
         return self._g_flat
 
     def energy(self, x, v, m) -> float:
-        return -float(np.dot(m * self._field(len(x)), x))
+        return -float((m * self._field(len(x)) * x).sum())
 
     def add_gradient(self, x, v, m, grad) -> None:
         grad -= m * self._field(len(x))

@@ -8,6 +8,8 @@ from typing import Callable
 import numpy as np
 
 from .components import REFERENCE, Components, build_scene
+from .watch import BlowUpWatch
+from .implicit_euler import NewtonDidNotConverge
 from .scene import Scene
 from .scene_file import SceneError, SceneSpec, steps_for
 from .scripting import scene_rng, script_for
@@ -17,7 +19,8 @@ INTEGRATOR_CLASSES = {"explicit-euler": "ExplicitEuler", "symplectic-euler": "Sy
 
 
 class SimulationBlowUp(RuntimeError):
-    """The state became non-finite; the message says when and where."""
+    """The state became non-finite or the energy grew too much; the message says when, where and
+    the likely cause (reference.watch, reference.diagnostics)."""
 
 
 @dataclass
@@ -75,15 +78,17 @@ class RunResult:
         return (e1 - e0) / abs(e0) if e0 != 0 else e1 - e0
 
 
-def check_finite(scene: Scene, step: int, last_finite: int | None = None) -> None:
-    """Raise SimulationBlowUp unless the state is finite; ``last_finite`` is the last step known to be."""
+def check_finite(scene: Scene, step: int, last_finite: int | None = None, watch: BlowUpWatch | None = None) -> None:
+    """Raise SimulationBlowUp unless the state is finite; ``last_finite`` is the last step known to be.
+    With a ``watch``, the message also has the exact step and the likely cause."""
     if np.isfinite(scene.x).all() and np.isfinite(scene.v).all():
         return
     bad = np.flatnonzero(~(np.isfinite(scene.x) & np.isfinite(scene.v)))[0] // 2
     when = (f"became non-finite between step {last_finite} and step {step}"
             if last_finite is not None and last_finite < step - 1 else f"is not finite after step {step}")
-    raise SimulationBlowUp(f"{scene.spec.path}: the state {when} "
-                           f"(particle {bad} first); the time step is probably too large for the stiffest force")
+    cause = ("the time step is probably too large for the stiffest force" if watch is None
+             else watch.explain_non_finite(step, last_finite))
+    raise SimulationBlowUp(f"{scene.spec.path}: the state {when} (particle {bad} first); {cause}")
 
 
 def run(scene: Scene, integrator, settings: RunSettings, writer=None, every: int = 1,
@@ -93,28 +98,42 @@ def run(scene: Scene, integrator, settings: RunSettings, writer=None, every: int
     hook = script_for(scene.tag)
     rng = scene_rng(scene) if hook else None
     keep = set(recorded_steps(steps, every)) if writer is not None and every > 1 else None
+    timer = time.perf_counter()
     energy_start = scene.energies()
+    energy_cost = time.perf_counter() - timer  # the watch spends at most about 1% of the run on energies
 
     checked = [0]  # the last step whose state was found finite
 
-    def check(n: int) -> None:
-        check_finite(scene, n, checked[0])
+    def check(n: int, energies=None) -> None:
+        check_finite(scene, n, checked[0], watch)
+        grew = watch.after_finite(n, energies)  # the energy, where it is cheap; a checkpoint every 256 steps
+        if grew:
+            raise SimulationBlowUp(grew)
         checked[0] = n
 
     def record(n: int) -> None:
-        check(n)
-        writer.write(scene.t, scene.x, scene.v, scene.energies() if writer.needs_energies else None)
+        energies = scene.energies() if writer.needs_energies else None
+        check(n, energies)
+        writer.write(scene.t, scene.x, scene.v, energies)
 
     check_finite(scene, 0)
+    watch = BlowUpWatch(scene, integrator, settings.integrator, dt, scripted=hook is not None,
+                        energies=energy_start, energy_cost=energy_cost)
     if writer is not None:
         record(0)
     started = time.perf_counter()
     with np.errstate(all="ignore"):  # a blow-up is reported by check_finite, not by warnings
-        _loop(scene, integrator.step, steps, dt, hook, rng, writer, keep, record, check, progress)
+        try:
+            _loop(scene, integrator.step, steps, dt, hook, rng, writer, keep, record, check, progress)
+        except NewtonDidNotConverge as exc:  # the scene holds the state before the failed step
+            raise NewtonDidNotConverge(watch.explain_newton(str(exc), int(round(scene.t / dt)) + 1),
+                                       exc.iterations, exc.residual) from None
     wall = time.perf_counter() - started
-    check(steps)
+    with np.errstate(all="ignore"):
+        energy_end = scene.energies()
+    check(steps, energy_end)
     frames = 0 if writer is None else writer.written
-    return RunResult(steps, frames, wall, energy_start, scene.energies())
+    return RunResult(steps, frames, wall, energy_start, energy_end)
 
 
 def _loop(scene, step, steps, dt, hook, rng, writer, keep, record, check, progress) -> None:

@@ -20,6 +20,14 @@ dn/dd = (I - n n^T) / l, the force on i is F_i = -k (l - l0) n - b p n and F_j =
 - with respect to the velocities: dF_i/dw = -b n n^T.
 
 dF/dx of the pair is [[B, -B], [-B, B]] over (x_i, x_j), and dF/dv likewise with -b n n^T.
+
+Zero rest length (l0 = 0). The elastic gradient k (l - l0) n is then k d, exact and linear
+even where l = 0, so such springs are evaluated as k d (no division by l): the spring is
+exactly linear. Their damping term has no direction where l = 0 and is taken as zero there;
+their Jacobian blocks are -k I there. A spring with l0 > 0 whose particles coincide has no
+defined force (its magnitude is k l0, its direction n = d / 0): it gives NaN, which the run
+reports as a blow-up naming the spring (``reference.diagnostics``). Only scenes that have
+zero-rest-length springs pay for the extra step.
 """
 from __future__ import annotations
 
@@ -45,16 +53,24 @@ class SpringForce:
         self._k_l0 = self.k * self.l0
         self._damped = bool(np.any(self.b != 0))
         self._pairs = PairIncidence(self.endpoints)
+        zero = np.flatnonzero(self.l0 == 0)
+        self._zero_rest = zero if len(zero) else None  # springs with l0 = 0: gradient k d, exact at l = 0
 
     def energy(self, x, v, m) -> float:
         stretch = PairIncidence.length(self._pairs.difference(x)) - self.l0
-        return 0.5 * float(np.dot(self.k * stretch, stretch))
+        return 0.5 * float((self.k * stretch * stretch).sum())
 
     def add_gradient(self, x, v, m, grad) -> None:
         d = self._pairs.difference(x)
         l = PairIncidence.length(d)
         # c d = k (l - l0) n + b (n . dv) n, with n = d / l
-        c = np.divide(self._k_l0, l)
+        zero = self._zero_rest
+        if zero is None:
+            c = np.divide(self._k_l0, l)
+        else:
+            with np.errstate(invalid="ignore"):  # 0 / 0 where l0 = 0 and l = 0: overwritten below
+                c = np.divide(self._k_l0, l)
+            c[zero] = 0.0
         np.subtract(self.k, c, out=c)
         if self._damped:
             dv = self._pairs.difference(v)
@@ -62,7 +78,12 @@ class SpringForce:
             power += d[1] * dv[1]
             power *= self.b
             l *= l
-            power /= l
+            if zero is None:
+                power /= l
+            else:
+                with np.errstate(invalid="ignore"):
+                    power /= l
+                power[zero[l[zero] == 0]] = 0.0  # no direction, no damping
             c += power
         d *= c
         self._pairs.scatter(grad, d)
@@ -73,7 +94,7 @@ class SpringForce:
         ``J`` is a :class:`reference.jacobian.Jacobian` for the 2N x 2N matrix, state layout.
         """
         d = self._pairs.difference(x)
-        l = PairIncidence.length(d)
+        l = self._length_for_blocks(d)
         n = d / l
         nn = n[:, None, :] * n[None, :, :]  # (2, 2, S): n n^T per spring
         ratio = self.l0 / l
@@ -98,5 +119,14 @@ class SpringForce:
         if not self._damped:
             return
         d = self._pairs.difference(x)
-        n = d / PairIncidence.length(d)
+        n = d / self._length_for_blocks(d)
         self._pairs.add_blocks(J, -self.b * n[:, None, :] * n[None, :, :])
+
+    def _length_for_blocks(self, d: np.ndarray) -> np.ndarray:
+        """|d| per spring; 1 where a zero-rest-length spring has l = 0 (d = 0 there, so n = 0:
+        its elastic block is then -k I and its damping blocks vanish, as for the gradient)."""
+        l = PairIncidence.length(d)
+        if self._zero_rest is not None:
+            at_zero = self._zero_rest[l[self._zero_rest] == 0]
+            l[at_zero] = 1.0
+        return l

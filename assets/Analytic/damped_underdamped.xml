@@ -1,0 +1,10 @@
+<scene>
+  <description text="Damped spring, underdamped (b=2: gamma=2/s, zeta=0.1): a unit mass on a spring (k=100, l0=1, omega_0=10 rad/s) with internal damping to a fixed anchor, released at rest 0.5 beyond rest length, for 2 pi / 10 s. Exact motion: u'' = -100 u - gamma u' along x."/>
+  <scenetag tag="Analytic"/>
+  <integrator type="symplectic-euler" dt="0.001"/>
+  <duration time="0.6283185307179586"/>
+  <particle m="1" px="0" py="0" vx="0" vy="0" fixed="1"/>
+  <particle m="1" px="1.5" py="0" vx="0" vy="0" fixed="0"/>
+  <edge i="0" j="1"/>
+  <springforce edge="0" k="100" l0="1" b="2"/>
+</scene>
