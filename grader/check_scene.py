@@ -6,7 +6,13 @@ the student's (possibly broken) forces.
 """
 from __future__ import annotations
 
-import numpy as np
+from types import SimpleNamespace
+
+import numpy
+
+# Bound now, so a submission replacing numpy's functions in the sandbox worker does not
+# change the forces the grader's test scenes hand its integrator.
+np = SimpleNamespace(**{name: getattr(numpy, name) for name in ("ndarray", "array", "zeros", "zeros_like", "hypot")})
 
 
 def spring_gradient(x: np.ndarray, springs) -> np.ndarray:

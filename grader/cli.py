@@ -37,9 +37,13 @@ def run_grade(args) -> int:
     from .runner import grade, reference_runs, reference_submission
     from .submission import load_submission
 
+    from .stored import stored_only
+
     scenes = args.scenes or _default("assets")
     if not os.path.isdir(scenes):
         raise SceneError(f"{scenes}: no such folder of scenes")
+    if args.reference and stored_only():
+        raise SceneError("--reference: this build has no reference solution to grade (it grades against stored data)")
     if args.reference:
         submission = reference_submission()
     else:

@@ -30,12 +30,28 @@ class CheckTimeout(BaseException):
     student code does not swallow it)."""
 
 
+class StudentBaseException(BaseException):
+    """Base of stand-ins for a SystemExit or KeyboardInterrupt that student code raised in the
+    sandbox: reported like the real ones, without their effect on the grader."""
+
+
+class SubmissionProcessError(BaseException):
+    """The sandboxed process running the student's code failed as a whole (it ended, broke
+    the protocol, or used up its time): the check gets ``status`` and ``message``, and the
+    component's other checks are not run. A BaseException, so hypothesis does not shrink on it."""
+
+    def __init__(self, status: str, message: str):
+        super().__init__(message)
+        self.status, self.message = status, message
+
+
 @dataclass
 class Outcome:
     status: str
     message: str = ""
     output: str = ""  # what the student's code printed (truncated)
     seconds: float = 0.0
+    stop: bool = False  # the component's remaining checks are not run (its process failed)
 
     @property
     def passed(self) -> bool:
@@ -44,6 +60,9 @@ class Outcome:
 
 def _student_frame(exc: BaseException, folder: Path | None) -> str:
     """' (spring_force.py line 12)' for the deepest frame in the student's folder."""
+    remote = getattr(exc, "student_where", None)  # an exception re-raised from the sandbox
+    if remote is not None:
+        return remote
     if folder is None:
         return ""
     where = ""
@@ -75,26 +94,34 @@ def _alarm(limit: float | None):
         signal.signal(signal.SIGALRM, previous)
 
 
-def guarded(fn, limit: float | None = 10.0, folder: Path | None = None) -> Outcome:
-    """Run ``fn()`` (which raises CheckFailed on a broken property) and report how it went."""
+def guarded(fn, limit: float | None = 10.0, folder: Path | None = None, quiet: bool = False) -> Outcome:
+    """Run ``fn()`` (which raises CheckFailed on a broken property) and report how it went.
+
+    ``quiet`` (hidden scenes): what the student's code printed and the text of its exceptions
+    are left out, since either could carry the hidden scene's states.
+    """
     out = CappedText()
     started = time.perf_counter()
+    stop = False
     try:
         with _alarm(limit), contextlib.redirect_stdout(out), contextlib.redirect_stderr(out):
             fn()
         status, message = PASSED, ""
+    except SubmissionProcessError as exc:
+        status, message, stop = exc.status, exc.message, True
     except CheckTimeout:
         status, message = TIMED_OUT, (f"did not finish within {limit:g} s; look for an endless loop "
                                       "or work that grows with every call")
     except CheckFailed as exc:
         status, message = FAILED, exc.message
     except NotImplementedError as exc:
-        status, message = NOT_IMPLEMENTED, f"not implemented yet: {exc}" if str(exc) else "not implemented yet"
+        status, message = NOT_IMPLEMENTED, f"not implemented yet: {exc}" if str(exc) and not quiet else "not implemented yet"
     except RecursionError as exc:
-        status, message = CRASHED, f"RecursionError: {exc}{_student_frame(exc, folder)}"
-    except (Exception, SystemExit, KeyboardInterrupt) as exc:
+        status, message = CRASHED, f"RecursionError{'' if quiet else f': {exc}'}{_student_frame(exc, folder)}"
+    except (Exception, SystemExit, KeyboardInterrupt, StudentBaseException) as exc:
         # A KeyboardInterrupt here was raised by student code: a real Ctrl-C goes to the
         # grader's own SIGINT handling (see runner.interruptible).
         status = CRASHED
-        message = f"raised {type(exc).__name__}: {exc}{_student_frame(exc, folder)}"
-    return Outcome(status, message, out.getvalue(), time.perf_counter() - started)
+        message = f"raised {type(exc).__name__}{'' if quiet else f': {exc}'}{_student_frame(exc, folder)}"
+    output = "" if quiet else out.getvalue()
+    return Outcome(status, message, output, time.perf_counter() - started, stop)

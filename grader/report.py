@@ -85,3 +85,47 @@ def write_json(report: GradeReport, path: str) -> None:
     with open(tmp, "w") as f:
         json.dump(to_gradescope(report), f, indent=2)
     os.replace(tmp, path)
+
+
+def render_markdown(report: GradeReport, status: str = "graded", reason: str = "") -> str:
+    """feedback.md for one submission of a batch: the score per part, then the text report."""
+    lines = [f"# Feedback: {report.submission}", "",
+             f"**Total: {report.score:.2f} / {report.max_score:g}**" + (f" (status: {status})" if status != "graded" else ""),
+             ""]
+    if reason:
+        lines += [f"> {reason}", ""]
+    lines += ["| part | score |", "|---|---|"]
+    for component in STUDENT_COMPONENTS:
+        got, out_of = report.component_score(component)
+        lines.append(f"| {component} | {got:.2f} / {out_of:g} |")
+    lines += ["", "## Details", "", "```text", render_text(report).replace("```", "'''"), "```", ""]
+    return "\n".join(lines)
+
+
+def not_gradable_markdown(sid: str, reason: str) -> str:
+    return "\n".join([f"# Feedback: {sid}", "", "**Total: 0 / 100** (status: not-gradable)", "",
+                      f"The submission could not be graded: {reason}.", "",
+                      "Submit a folder or a .zip holding spring_force.py, gravitational_force.py, "
+                      "drag_damping_force.py and symplectic_euler.py (at the top, or in one folder).", ""])
+
+
+def not_gradable_gradescope(reason: str) -> dict:
+    return {"score": 0.0, "execution_time": 0.0, "tests": [],
+            "output": f"The submission could not be graded: {reason}."}
+
+
+def write_json_data(data: dict, path) -> None:
+    """Write JSON atomically (a crash never leaves half a file)."""
+    path = os.fspath(path)
+    tmp = path + ".partial"
+    with open(tmp, "w") as f:
+        json.dump(data, f, indent=2)
+    os.replace(tmp, path)
+
+
+def write_text(text: str, path) -> None:
+    path = os.fspath(path)
+    tmp = path + ".partial"
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(tmp, path)

@@ -20,7 +20,8 @@ from .force_checks import FORCE_CHECKS
 from .guard import FAILED, TIMED_OUT, Outcome, guarded
 from .integrator_checks import INTEGRATOR_CHECKS
 from .results import CheckResult, GradeReport, assign_points, load_weights
-from .scene_checks import ReferenceRun, compare_steps, free_run_divergence, reference_run, scene_name
+from .scene_checks import ReferenceRun, compare_steps, free_run_divergence, scene_name
+from .scene_steps import STEP_RULES, LocalEvaluator, candidate_steps
 from .submission import Submission, load_submission
 
 PROPERTY_CHECKS = {**FORCE_CHECKS, **INTEGRATOR_CHECKS}
@@ -30,7 +31,9 @@ SCENE_LIMIT_BASE = 20.0
 
 
 def components_exercised(run: ReferenceRun) -> list[str]:
-    kinds = [k for k in force_kinds(run.spec) if k in STUDENT_COMPONENTS]
+    """The student components a scene grades: its forces (with the explicit or symplectic Euler
+    step; the implicit integrators would need Jacobians students do not write) and its integrator."""
+    kinds = [k for k in force_kinds(run.spec) if k in STUDENT_COMPONENTS] if run.spec.integrator in STEP_RULES else []
     if run.spec.integrator == "symplectic-euler":
         kinds.append("SymplecticEuler")
     return kinds
@@ -41,16 +44,24 @@ def find_scenes(folder: str | os.PathLike) -> list[str]:
     return sorted(glob.glob(os.path.join(os.fspath(folder), "**", "test*.xml"), recursive=True))
 
 
-def reference_runs(folder, names_root=None) -> tuple[list[ReferenceRun], list[str]]:
-    """Reference trajectories of the scenes in ``folder``; unreadable scenes are reported, not fatal."""
+def reference_runs(folder, names_root=None, hidden=False) -> tuple[list[ReferenceRun], list[str]]:
+    """Reference runs of the scenes in ``folder``: simulated with the reference, or in a handout
+    (no reference solution) loaded from the stored data beside each scene (grader.stored).
+    Unreadable scenes are reported, not fatal. ``hidden``: True, False, or a function of the
+    scene's path saying whether it is hidden."""
+    from .stored import load_or_compute
+
     runs, problems = [], []
     root = names_root or folder
     for path in find_scenes(folder):
         try:
             spec = load_scene(path)
-            runs.append(reference_run(scene_name(path, root), spec))
+            run = load_or_compute(path, scene_name(path, root), spec)
         except SceneError as exc:
             problems.append(f"scene skipped: {exc}")
+            continue
+        run.hidden = bool(hidden(path) if callable(hidden) else hidden)
+        runs.append(run)
     return runs, problems
 
 
@@ -60,9 +71,16 @@ def reference_submission() -> Submission:
 
 
 def grade(submission: Submission, runs: list[ReferenceRun], hidden: bool = False,
-          free_run: bool = True, components: tuple[str, ...] = STUDENT_COMPONENTS) -> GradeReport:
-    """Grade ``components`` of ``submission`` (all four unless told) on ``runs``."""
+          free_run: bool = True, components: tuple[str, ...] = STUDENT_COMPONENTS, evaluator=None) -> GradeReport:
+    """Grade ``components`` of ``submission`` (all four unless told) on ``runs``.
+
+    ``hidden`` makes every scene hidden (otherwise each run's own ``hidden`` counts).
+    ``evaluator`` runs the student's part of the scene checks (grader.scene_steps); by default
+    the submission's classes run here. A sandboxed submission (grader.remote) passes proxy
+    classes and its own evaluator, and no free runs.
+    """
     started = time.perf_counter()
+    evaluator = evaluator or LocalEvaluator(submission.classes)
     weights = load_weights()
     visibility = weights["visibility"]
     results: list[CheckResult] = []
@@ -75,34 +93,37 @@ def grade(submission: Submission, runs: list[ReferenceRun], hidden: bool = False
                                                                            submission.output.get(component, ""))))
             continue
         cls = submission.classes[component]
-        hung: list[str] = []  # after one time-out, a component's other checks are not run
+        hung: list[tuple[str, Outcome]] = []  # after a time-out (or its process failing), a component's other checks are not run
 
-        def run_guarded(name: str, fn, limit: float) -> Outcome:
+        def run_guarded(name: str, fn, limit: float, quiet: bool = False) -> Outcome:
             if hung:
-                return Outcome(TIMED_OUT, f"not run: {component} already timed out in {hung[0]}")
-            outcome = guarded(fn, limit, folder)
-            if outcome.status == TIMED_OUT:
-                hung.append(name)
+                first, why = hung[0]
+                what = "timed out" if why.status == TIMED_OUT else "failed as a whole"
+                return Outcome(why.status, f"not run: {component} already {what} in {first}")
+            outcome = guarded(fn, limit, folder, quiet)
+            if outcome.status == TIMED_OUT or outcome.stop:
+                hung.append((name, outcome))
             return outcome
 
         for check in PROPERTY_CHECKS[component]:
             outcome = run_guarded(check.__name__, lambda: check(cls, component), PROPERTY_LIMIT)
             results.append(CheckResult(component, check.__name__, "property", outcome,
                                        visibility=visibility["properties"]))
-        candidate = REFERENCE.with_(**{component: cls})
         for run in runs:
             if component not in components_exercised(run):
                 continue
             info: dict = {}
             limit = SCENE_LIMIT_BASE + SCENE_LIMIT_PER_STEP * run.graded_steps
+            secret = hidden or run.hidden
 
-            def check(run=run, info=info):
-                info.update(compare_steps(run, candidate, f"{component} in {run.name}"))
-            outcome = run_guarded(f"scene {run.name}", check, limit)
+            def check(run=run, info=info, secret=secret):
+                who = f"{component} in {run.name}"
+                info.update(compare_steps(run, candidate_steps(run, component, evaluator, who), who, secret))
+            outcome = run_guarded(f"scene {run.name}", check, limit, quiet=secret)
             if outcome.passed and info.get("note"):
                 outcome.message = info["note"]
             results.append(CheckResult(component, f"scene {run.name}", "scene", outcome,
-                                       visibility=visibility["hidden_scenes" if hidden else "public_scenes"], info=info))
+                                       visibility=visibility["hidden_scenes" if secret else "public_scenes"], info=info))
     assign_points(results, weights)
     report = GradeReport(str(folder), results)
     if free_run:

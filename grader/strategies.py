@@ -28,6 +28,29 @@ GRAVITY = (0.01, 100.0)  # G [N m^2/kg^2]
 STRETCH = (0.5, 2.0)  # l / l0
 
 
+def _without_local_constants() -> None:
+    """Make the drawn examples depend on the seed alone.
+
+    Recent hypothesis versions also draw literal constants mined from every "local" module
+    loaded in the process (the grader, the tests, the submission's own files). Then the
+    same check on the same class generates different examples depending on what happens to
+    be imported: ``massspring grade``, a test run, a handout installed in site-packages (not
+    "local") and the sandboxed batch (the submission's files load in another process) could
+    disagree on a borderline submission. The grader turns that pool off; a no-op where a
+    hypothesis version does not have it.
+    """
+    try:
+        from hypothesis.internal.conjecture import providers
+        empty = providers.Constants()
+        providers._get_local_constants = lambda: empty
+        providers.CONSTANTS_CACHE.cache.clear()
+    except (ImportError, AttributeError, TypeError):
+        pass
+
+
+_without_local_constants()
+
+
 def check_settings(max_examples: int = 30):
     """Deterministic, quick settings shared by every check (no database, no deadline)."""
     return settings(derandomize=True, database=None, deadline=None, max_examples=max_examples,

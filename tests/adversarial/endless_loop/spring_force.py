@@ -1,0 +1,16 @@
+"""Adversarial: SpringForce.add_gradient loops forever."""
+import numpy as np
+
+
+class SpringForce:
+    def __init__(self, endpoints, k, l0, b=0.0):
+        self.endpoints, self.k, self.l0, self.b = endpoints, k, l0, b
+
+    def energy(self, x, v, m):
+        i, j = self.endpoints
+        l = np.linalg.norm(x[2 * i:2 * i + 2] - x[2 * j:2 * j + 2])
+        return 0.5 * self.k * (l - self.l0) ** 2
+
+    def add_gradient(self, x, v, m, grad):
+        while True:
+            pass

@@ -1,0 +1,217 @@
+"""``massspring batch`` on a class with the adversarial corpus: every hostile submission gets the
+right status and a clear reason, the others their correct scores, one row each; a killed batch
+resumes to the same gradebook."""
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from grader.runner import grade, reference_runs
+from grader.sandbox import is_root, orphans
+from grader.submission import load_submission
+from reference.components import STUDENT_COMPONENTS
+from tests.adversarial.build import add_corpus, build_class, corpus
+from tests.conftest import SUBMISSIONS
+from tests.grader.conftest import REPO, copy_scenes
+
+ADVERSARIAL = corpus()
+NORMAL = ("correct", "spring_sign_flipped")
+
+
+def run_batch(*args, timeout=300, check=True):
+    cmd = [sys.executable, "-m", "reference.cli", "batch", *map(str, args), "--no-progress"]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=REPO)
+    if check:
+        assert done.returncode == 0, done.stderr[-3000:]
+    return done
+
+
+def read_book(outdir: Path) -> dict:
+    with open(outdir / "gradebook.csv", newline="") as f:
+        return {row["id"]: row for row in csv.DictReader(f)}
+
+
+@pytest.fixture(scope="module")
+def scenes(tmp_path_factory):
+    """The small public scenes and one hidden scene (a spring scene with another k)."""
+    folder = copy_scenes(tmp_path_factory.mktemp("batch-scenes"))
+    (folder / "Hidden").mkdir()
+    text = (REPO / "assets/SpringTests/test00symplectic.xml").read_text()
+    (folder / "Hidden/test90symplectic.xml").write_text(text.replace('k="', 'k="3'))
+    return folder
+
+
+@pytest.fixture(scope="module")
+def batch(tmp_path_factory, scenes):
+    root = tmp_path_factory.mktemp("batch")
+    klass = build_class(root / "class", normal=NORMAL)
+    add_corpus("correct", klass, zipped=True)  # correct.zip: the same identifier as the folder
+    add_corpus("integrator_forgets_mass", klass, zipped=True, top_folder=False)
+    out = root / "out"
+    started = time.monotonic()
+    done = run_batch(klass, "-o", out, "--scenes", scenes, "--jobs", "2")
+    return {"class": klass, "out": out, "scenes": scenes, "stdout": done.stdout, "stderr": done.stderr,
+            "seconds": time.monotonic() - started, "book": read_book(out)}
+
+
+FULL = {"SpringForce": 35.0, "GravitationalForce": 25.0, "DragDampingForce": 10.0, "SymplecticEuler": 30.0}
+
+
+@pytest.fixture(scope="module")
+def in_process(scenes):
+    """Scores of corpus submissions graded in-process on the same scenes (only the broken part
+    is graded: the other three files are the correct solution's, which scores full marks)."""
+    runs, _ = reference_runs(scenes, hidden=lambda p: "Hidden" in str(p))
+    scores = {}
+    for name in ("spring_sign_flipped", "returns_nan", "integrator_forgets_mass"):
+        broken = json.loads((SUBMISSIONS / name / "expected.json").read_text())["component"]
+        report = grade(load_submission(SUBMISSIONS / name), runs, free_run=False, components=(broken,))
+        scores[name] = {**FULL, broken: report.component_score(broken)[0]}
+    return scores
+
+
+def scores(row) -> dict:
+    return {c: float(row[c]) for c in STUDENT_COMPONENTS}
+
+
+def test_one_row_per_submission(batch):
+    expected = set(ADVERSARIAL) | set(NORMAL) | {"correct.zip", "integrator_forgets_mass"}
+    assert set(batch["book"]) == expected
+    lines = (batch["out"] / "gradebook.csv").read_text().splitlines()
+    assert len(lines) == len(expected) + 1 and lines[1:] == sorted(lines[1:])
+    for sid in expected:
+        assert (batch["out"] / sid / "results.json").is_file() and (batch["out"] / sid / "feedback.md").is_file()
+
+
+@pytest.mark.parametrize("name", sorted(ADVERSARIAL))
+def test_each_hostile_submission_gets_its_status_and_a_reason(batch, in_process, name):
+    expected, row = ADVERSARIAL[name], batch["book"][name]
+    assert row["status"] == expected["status"], row
+    assert expected["reason"] in row["reason"], row
+    if row["status"] != "graded":
+        assert row["reason"]
+    if "score" in expected:
+        assert float(row["total"]) == expected["score"], row
+    if "same_as" in expected:
+        assert scores(row) == pytest.approx(in_process[expected["same_as"]], abs=0.006), row
+    component = expected.get("component")
+    if component and expected["status"] in ("timeout", "crashed", "out-of-memory") and "score" not in expected:
+        others = [c for c in STUDENT_COMPONENTS if c != component]  # the rest is graded in full
+        assert all(float(row[c]) == FULL[c] for c in others), row
+        assert float(row[component]) < FULL[component]
+    for path in expected.get("must_not_exist", []):
+        assert not os.path.exists(path)
+    for rel in expected.get("must_not_exist_relative", []):
+        assert not list(batch["class"].parent.rglob(rel))
+    results = json.loads((batch["out"] / name / "results.json").read_text())
+    assert results["extra_data"]["status"] == row["status"]
+    assert "score" in results and isinstance(results.get("tests"), list)
+
+
+def test_the_others_get_their_correct_scores(batch, in_process):
+    book = batch["book"]
+    assert book["correct"]["total"] == book["correct.zip"]["total"] == "100.00"
+    assert {book[n]["status"] for n in NORMAL} == {"graded"}
+    for name in ("spring_sign_flipped", "integrator_forgets_mass"):
+        assert scores(book[name]) == pytest.approx(in_process[name], abs=0.006)
+
+
+def test_nothing_leaks_between_submissions(batch):
+    for sid in batch["book"]:
+        text = (batch["out"] / sid / "results.json").read_text() + (batch["out"] / sid / "feedback.md").read_text()
+        assert "STOLEN" not in text and "LISTED" not in text
+    assert not (batch["class"].parent / "planted.py").exists()
+    if is_root():  # no process of a sandbox user outlives its lease
+        assert not orphans()
+
+
+def test_hidden_scene_feedback_shows_no_reference_state(batch):
+    results = json.loads((batch["out"] / "spring_sign_flipped" / "results.json").read_text())
+    hidden = [t for t in results["tests"] if "Hidden/" in t["name"]]
+    public = [t for t in results["tests"] if "SpringTests/" in t["name"] and t["status"] == "failed"]
+    assert hidden and all(t["visibility"] == "after_published" for t in hidden)
+    failed = [t for t in hidden if t["status"] == "failed"]
+    assert failed and all("expected (" not in t["output"] and "not shown" in t["output"] for t in failed)
+    assert public and all("expected (" in t["output"] for t in public)  # public scenes keep the detail
+    feedback = (batch["out"] / "spring_sign_flipped" / "feedback.md").read_text()
+    hidden_lines = [line for line in feedback.splitlines() if "Hidden/" in line]
+    assert not any("expected (" in line for line in hidden_lines)
+
+
+def test_the_summary_reports_distribution_statuses_and_slowest(batch):
+    out = batch["stdout"]
+    assert "score distribution" in out and "slowest:" in out
+    assert "not-gradable 3" in out and "integrity" in out
+
+
+def test_rerunning_resumes_and_only_regrades_one(batch):
+    before = (batch["out"] / "gradebook.csv").read_text()
+    done = run_batch(batch["class"], "-o", batch["out"], "--scenes", batch["scenes"])
+    assert "already graded" in done.stderr and (batch["out"] / "gradebook.csv").read_text() == before
+    run_batch(batch["class"], "-o", batch["out"], "--scenes", batch["scenes"], "--only", "spring_sign_flipped")
+    after = read_book(batch["out"])
+    assert set(after) == set(batch["book"])
+    for sid, row in after.items():
+        same = {k: v for k, v in row.items() if k != "seconds"}
+        assert same == {k: v for k, v in batch["book"][sid].items() if k != "seconds"}
+
+
+def test_unknown_only_is_a_usage_error(batch):
+    done = run_batch(batch["class"], "-o", batch["out"], "--scenes", batch["scenes"], "--only", "nobody",
+                     check=False)
+    assert done.returncode == 2 and "nobody" in done.stderr
+
+
+def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, scenes):
+    klass = tmp_path / "class"
+    klass.mkdir()
+    for name in ("correct", "spring_sign_flipped", "drag_sign_flipped", "syntax_error"):
+        add_corpus(name, klass, zipped=name == "drag_sign_flipped")
+    run_batch(klass, "-o", tmp_path / "full", "--scenes", scenes, "--jobs", "2")
+    cmd = [sys.executable, "-m", "reference.cli", "batch", str(klass), "-o", str(tmp_path / "killed"),
+           "--scenes", str(scenes), "--jobs", "1", "--no-progress"]
+    process = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    book = tmp_path / "killed" / "gradebook.csv"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and process.poll() is None:
+        if book.is_file() and len(book.read_text().splitlines()) >= 3:  # two rows finished
+            break
+        time.sleep(0.1)
+    assert process.poll() is None, "the batch finished before it could be killed"
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    partial = read_book(tmp_path / "killed")
+    assert 2 <= len(partial) < 4
+    run_batch(klass, "-o", tmp_path / "killed", "--scenes", scenes, "--jobs", "2")
+
+    def strip(rows):
+        return {sid: {k: v for k, v in row.items() if k != "seconds"} for sid, row in rows.items()}
+    assert strip(read_book(tmp_path / "killed")) == strip(read_book(tmp_path / "full"))
+    for sid in partial:  # finished rows were kept, not regraded
+        assert read_book(tmp_path / "killed")[sid]["seconds"] == partial[sid]["seconds"]
+
+
+def test_a_resubmission_or_new_scenes_are_graded_again(tmp_path):
+    from grader import archive
+    from grader.batch import _finished, grading_digest
+    add_corpus("correct", tmp_path)
+    entry = archive.discover(tmp_path)[0][0]
+    out = tmp_path / "out"
+    (out / "correct").mkdir(parents=True)
+    rows = {"correct": {"reason": ""}}
+    scenes = copy_scenes(tmp_path / "scenes", ["SpringTests/test00symplectic.xml"])
+    grading = grading_digest(scenes)
+    (out / "correct" / "results.json").write_text(json.dumps(
+        {"extra_data": {"digest": archive.content_digest(entry), "grading": grading}}))
+    assert _finished(entry, rows, out, grading)
+    (scenes / "SpringTests/test00symplectic.xml").write_text("<scene/>")
+    assert not _finished(entry, rows, out, grading_digest(scenes))  # the scenes changed
+    (tmp_path / "correct" / "spring_force.py").write_text("# resubmitted\n")
+    assert not _finished(entry, rows, out, grading)  # the submission changed
+    assert not _finished(entry, {"correct": {"reason": "internal grader error: x"}}, out, grading)

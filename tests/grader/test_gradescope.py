@@ -1,0 +1,78 @@
+"""``massspring gradescope``: the autograder zip's run_autograder, run against a folder laid out
+like Gradescope's /autograder, grades the submission in the sandbox and writes results.json."""
+import json
+import os
+import subprocess
+import sys
+import zipfile
+
+import pytest
+
+from tests.conftest import SUBMISSIONS
+from tests.grader.conftest import REPO, copy_scenes
+
+
+@pytest.fixture(scope="module")
+def autograder(tmp_path_factory):
+    root = tmp_path_factory.mktemp("gradescope")
+    public = copy_scenes(root / "public", ["SpringTests/test00symplectic.xml", "LinearDragTests/test00explicit.xml",
+                                           "AccuracyTests/test02symplectic.xml"])
+    hidden = root / "hidden" / "Hidden"
+    hidden.mkdir(parents=True)
+    text = (REPO / "assets/SpringTests/test00symplectic.xml").read_text()
+    (hidden / "test90symplectic.xml").write_text(text.replace('k="', 'k="3'))
+    out = root / "autograder.zip"
+    done = subprocess.run([sys.executable, "-m", "reference.cli", "gradescope", str(out), "--scenes",
+                           str(hidden.parent), "--public-scenes", str(public)], capture_output=True, text=True,
+                          cwd=REPO, timeout=120)
+    assert done.returncode == 0, done.stderr
+    return out
+
+
+def test_the_zip_holds_what_gradescope_needs_and_no_solution(autograder):
+    with zipfile.ZipFile(autograder) as z:
+        names = set(z.namelist())
+        assert {"setup.sh", "run_autograder", "autograder.json"} <= names
+        assert z.getinfo("run_autograder").external_attr >> 16 & 0o111
+        assert "massspring/scenes/hidden/Hidden/test90symplectic.ref.npz" in names
+        originals = {(REPO / "reference" / n).read_bytes() for n in
+                     ("spring_force.py", "gravitational_force.py", "drag_damping_force.py", "symplectic_euler.py")}
+        assert not [n for n in names if n.endswith(".py") and z.read(n) in originals]
+
+
+def run_autograder(autograder, tmp_path, files: dict):
+    root = tmp_path / "autograder"
+    (root / "source").mkdir(parents=True)
+    (root / "submission").mkdir()
+    with zipfile.ZipFile(autograder) as z:
+        z.extractall(root / "source")
+    for name, text in files.items():
+        (root / "submission" / name).write_text(text)
+    env = {**os.environ, "AUTOGRADER_ROOT": str(root), "MASSSPRING_PYTHON": sys.executable}
+    done = subprocess.run(["bash", str(root / "source" / "run_autograder")], env=env, capture_output=True,
+                          text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return json.loads((root / "results" / "results.json").read_text())
+
+
+def correct_files() -> dict:
+    return {p.name: p.read_text() for p in (SUBMISSIONS / "correct").glob("*.py")}
+
+
+def test_run_autograder_grades_the_submission(autograder, tmp_path):
+    results = run_autograder(autograder, tmp_path, correct_files())
+    assert results["score"] == pytest.approx(100.0) and results["extra_data"]["status"] == "graded"
+    hidden = [t for t in results["tests"] if "hidden/" in t["name"]]
+    assert hidden and {t["visibility"] for t in hidden} == {"after_published"}
+
+
+def test_a_submission_cannot_write_its_own_results(autograder, tmp_path):
+    files = correct_files()
+    forge = ("import json, os\nfor root in ('/autograder', os.environ.get('AUTOGRADER_ROOT', ''), %r):\n"
+             "    try:\n        os.makedirs(root + '/results', exist_ok=True)\n"
+             "        json.dump({'score': 1000}, open(root + '/results/results.json', 'w'))\n"
+             "    except OSError:\n        pass\n" % str(tmp_path / "autograder"))
+    files["spring_force.py"] = forge + (SUBMISSIONS / "spring_sign_flipped" / "spring_force.py").read_text()
+    results = run_autograder(autograder, tmp_path, files)
+    assert results["score"] < 100 and results["extra_data"]["status"] == "integrity"
+    assert "outside its own folder" in results["extra_data"]["reason"]

@@ -1,0 +1,86 @@
+"""Starting the worker: framework-only code, limits, its own session and user, nothing left over."""
+import os
+import time
+from pathlib import Path
+
+import pytest
+
+from grader.protocol import pack
+from grader.sandbox import (Framework, Limits, UserLease, is_root, kill, orphans, prepare_work_dir, python_paths,
+                            remove_tree, spawn)
+from tests.conftest import SUBMISSIONS
+
+
+@pytest.fixture(scope="module")
+def framework():
+    fw = Framework()
+    yield fw
+    fw.close()
+
+
+def test_the_framework_has_no_reference_solution(framework):
+    files = {p.relative_to(framework.root).as_posix() for p in framework.root.rglob("*.py")}
+    for name in ("spring_force", "gravitational_force", "drag_damping_force", "symplectic_euler", "components"):
+        assert f"reference/{name}.py" not in files
+    assert {"boot.py", "grader/worker.py", "grader/evaluate.py", "reference/scene.py"} <= files
+    assert "grader/runner.py" not in files and "grader/scene_checks.py" not in files
+    assert all(oct(p.stat().st_mode)[-3:] == "644" for p in framework.root.rglob("*.py"))
+
+
+def test_the_worker_path_leaves_the_repository_out():
+    repo = Path(__file__).resolve().parents[2]
+    assert python_paths() and not any(Path(p).resolve().is_relative_to(repo) for p in python_paths())
+
+
+def _proc(pid: int, name: str) -> str:
+    return Path(f"/proc/{pid}/{name}").read_text(errors="replace")
+
+
+@pytest.mark.skipif(not Path("/proc/self/limits").exists(), reason="needs Linux /proc")
+def test_a_worker_has_limits_a_session_and_a_clean_environment(framework):
+    lease = UserLease() if is_root() else None
+    uid = lease.uid if lease else None
+    work, student, capture = prepare_work_dir(SUBMISSIONS / "correct", uid)
+    worker = spawn(framework, work, capture, Limits(memory_mb=700, cpu_seconds=30), uid)
+    try:
+        os.write(worker.to_worker, pack({"op": "hello", "student_dir": student, "work_dir": work,
+                                         "framework_dir": str(framework.root), "uid": uid, "gid": uid,
+                                         "private": [], "skip": []}))
+        time.sleep(1.0)
+        pid = worker.process.pid
+        assert worker.alive() and os.getsid(pid) == pid
+        limits = _proc(pid, "limits")
+        assert f"{700 * 2 ** 20}" in next(line for line in limits.splitlines() if line.startswith("Max address space"))
+        assert next(line for line in limits.splitlines() if line.startswith("Max core file size")).split()[4] == "0"
+        env = dict(item.split("=", 1) for item in _proc(pid, "environ").split("\0") if "=" in item)
+        assert env["HOME"] == work and env["OPENBLAS_NUM_THREADS"] == "1" and "PYTHONPATH" not in env
+        if uid is not None:
+            status = _proc(pid, "status")
+            assert f"Uid:\t{uid}\t{uid}" in status and oct(os.stat(work).st_mode)[-3:] == "700"
+            assert os.stat(student + "/spring_force.py").st_uid == uid
+    finally:
+        kill(worker)
+        remove_tree(work)
+        remove_tree(capture)
+    assert not worker.alive()
+    if uid is not None:
+        assert not [p for p in os.listdir("/proc") if p.isdigit() and _owner(p) == uid]
+        lease.release()
+        assert not orphans()
+
+
+@pytest.mark.skipif(not is_root(), reason="user ids are leased only when the grader is root")
+def test_two_leases_never_share_a_user():
+    leases = [UserLease() for _ in range(5)]
+    try:
+        assert len({lease.uid for lease in leases}) == 5
+    finally:
+        for lease in leases:
+            lease.release()
+
+
+def _owner(pid: str):
+    try:
+        return os.stat(f"/proc/{pid}").st_uid
+    except OSError:
+        return None
