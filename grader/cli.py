@@ -19,7 +19,7 @@ def add_parsers(sub) -> None:
                        description="Grade a student submission (a folder with spring_force.py, gravitational_force.py, "
                                    "drag_damping_force.py, symplectic_euler.py): property checks on each class and, for "
                                    "every test scene, the course oracle's step-by-step comparison with the reference. "
-                                   "Exit status 0 when everything passes, 1 when something fails, 2 for a usage error.")
+                                   "Exit status 0 once grading is done (whatever the score; see --fail-under), 2 for a usage error.")
     p.add_argument("submission", nargs="?", help="submission folder (default: student_template/)")
     p.add_argument("--reference", action="store_true", help="grade the reference implementation itself")
     p.add_argument("--scenes", metavar="DIR", help="folder of test scenes (default: assets/)")
@@ -27,6 +27,8 @@ def add_parsers(sub) -> None:
     p.add_argument("--json", metavar="OUT.json", help="also write Gradescope's results.json")
     p.add_argument("--verbose", "-v", action="store_true", help="list passing checks too")
     p.add_argument("--no-free-run", action="store_true", help="skip the informative free-running comparison")
+    p.add_argument("--fail-under", type=float, metavar="SCORE",
+                   help="exit with status 1 when the total is below SCORE (for a course's CI)")
     p.set_defaults(run=run_grade)
 
 
@@ -59,4 +61,6 @@ def run_grade(args) -> int:
     if args.json:
         write_json(report, args.json)
     print(render_text(report, colour=use_colour(sys.stdout), verbose=args.verbose))
-    return 0 if report.score >= report.max_score - 1e-9 else 1
+    if args.fail_under is not None and report.score < args.fail_under - 1e-9:
+        return 1
+    return 0
