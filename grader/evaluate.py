@@ -102,20 +102,12 @@ class ReplayScene:
         self.x = np.zeros(len(self.m))
         self.v = np.zeros(len(self.m))
         self.t = 0.0
-        self.fixed_dofs = np.flatnonzero(np.repeat(self.fixed, 2))
-        self.update_masses()
         self._frame = (self.x.copy(), self.v.copy(), np.zeros(len(self.m)))
         self.off_frame = False
 
     @property
     def num_particles(self) -> int:
         return len(self.fixed)
-
-    def update_masses(self) -> None:
-        with np.errstate(divide="ignore"):
-            inverse = 1.0 / self.m
-        inverse[self.fixed_dofs] = 0.0
-        self.inverse_mass = inverse
 
     def grad_u(self) -> np.ndarray:
         x, v, grad = self._frame
