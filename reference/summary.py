@@ -24,6 +24,6 @@ def print_summary(spec, settings, scene, result, output=None, file=None) -> None
         ("energy", f"total {e0:.6g} -> {e1:.6g} (relative drift {result.relative_energy_drift:.3g})"),
     ]
     if output:
-        lines.append(("output", f"{output} ({result.frames} frames)"))
+        lines.append(("output", f"{output} ({result.frames} frame{'' if result.frames == 1 else 's'})"))
     width = max(len(k) for k, _ in lines)
     print("\n".join(f"{k:<{width}}  {v}" for k, v in lines), file=file)
