@@ -188,7 +188,7 @@ def verdict(ok: bool) -> str:
 def result(label: str, value: str, target: str, ok: bool | None) -> None:
     """One figure next to its target; ``ok`` None for a figure with no target (context only)."""
     mark = "" if ok is None else verdict(ok)
-    print(f"  {label:<44} {value:>14}   {target:<34} {mark}")
+    print(f"  {label:<44} {value:>14}   {target:<34} {mark}".rstrip())
 
 
 def table(headers: list[str], rows: list[list[str]]) -> None:

@@ -21,7 +21,8 @@ class PairIncidence:
         self._j = np.concatenate([2 * j, 2 * j + 1])
         # grad[idx] += g is three times faster than np.add.at but drops repeated indices,
         # so it is used only where each side's indices are distinct (e.g. one pair)
-        self._distinct = len(np.unique(i)) == len(i) and len(np.unique(j)) == len(j)
+        # (bincount, not np.unique, which imports numpy.ma: 8 ms of start-up)
+        self._distinct = bool(len(i) == 0 or (np.bincount(i).max() <= 1 and np.bincount(j).max() <= 1))
 
     def difference(self, x: np.ndarray) -> np.ndarray:
         """x_i - x_j for every pair as a (2, S) array: row 0 the x parts, row 1 the y parts."""

@@ -79,7 +79,7 @@ def build_parser() -> argparse.ArgumentParser:
         try:
             module = importlib.import_module(name)
         except ModuleNotFoundError as exc:
-            if exc.name != name:  # a real import error inside the module: let it show
+            if not (name == exc.name or name.startswith(f"{exc.name}.")):  # an error inside the module: show it
                 raise
             continue  # a build without that part (a student handout has no instructor tools)
         module.add_parsers(sub)

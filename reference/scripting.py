@@ -17,13 +17,13 @@ the user importing anything. A script registered by the user for the same tag wi
 """
 from __future__ import annotations
 
-import hashlib
 import importlib
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
-import numpy as np
+if TYPE_CHECKING:  # numpy.random and hashlib cost 10 ms of start-up; only scripted runs need them
+    import numpy as np
 
-ScriptFn = Callable[[object, float, np.random.Generator], None]
+ScriptFn = Callable[[object, float, "np.random.Generator"], None]
 _SCRIPTS: dict[str, ScriptFn] = {}
 _BUNDLED = __package__ + ".scripts"
 _bundled_loaded = False
@@ -68,8 +68,12 @@ def script_for(tag: str) -> ScriptFn | None:
     return _SCRIPTS.get(tag)
 
 
-def scene_rng(scene) -> np.random.Generator:
+def scene_rng(scene) -> "np.random.Generator":
     """A generator seeded from what the scene file says (tag and initial state)."""
+    import hashlib
+
+    import numpy as np
+
     digest = hashlib.sha256(scene.spec.tag.encode() + scene.spec.position.tobytes()
                             + scene.spec.velocity.tobytes()).digest()
     return np.random.default_rng(int.from_bytes(digest[:8], "little"))

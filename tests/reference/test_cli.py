@@ -217,3 +217,12 @@ def test_no_progress_bar_without_a_terminal(capsys):
 
     with progress_bar(1000) as update:
         assert update is None  # pytest's captured stderr is not a terminal
+
+
+def test_a_missing_command_module_or_its_package_is_skipped(monkeypatch):
+    """A handout may lack whole packages (reference.bench, grader instructor tools)."""
+    import reference.cli as cli
+
+    monkeypatch.setattr(cli, "COMMAND_MODULES", ("no_such_package.cli", "reference.no_such_module"))
+    parser = cli.build_parser()
+    assert parser.parse_args(["simulate", "x.xml"]).command == "simulate"
