@@ -111,7 +111,8 @@ def _extract_zip(path: Path, dest: Path) -> None:
                     out.write(chunk)
 
 
-def _copy_folder(src: Path, dest: Path) -> None:
+def folder_files(src: Path):
+    """(folder relative to ``src``, name, path) of each regular file staging copies; NotGradable if too large."""
     count = total = 0
     for dirpath, dirnames, filenames in os.walk(src, followlinks=False):
         rel = Path(dirpath).relative_to(src)
@@ -124,8 +125,13 @@ def _copy_folder(src: Path, dest: Path) -> None:
             count, total = count + 1, total + info.st_size
             if count > MAX_FILES or total > MAX_BYTES:
                 raise NotGradable(f"the folder is too large (more than {MAX_FILES} files or {MAX_BYTES >> 20} MB)")
-            (dest / rel).mkdir(parents=True, exist_ok=True)
-            shutil.copyfile(source, dest / rel / name, follow_symlinks=False)
+            yield rel, name, source
+
+
+def _copy_folder(src: Path, dest: Path) -> None:
+    for rel, name, source in folder_files(src):
+        (dest / rel).mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(source, dest / rel / name, follow_symlinks=False)
 
 
 def submission_root(folder: Path) -> Path:

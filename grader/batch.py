@@ -50,6 +50,7 @@ class BatchOptions:
     only: tuple[str, ...] = ()
     progress: bool | None = None  # None: a bar on a terminal, a line per submission otherwise
     public_scenes: Path | None = None  # scenes identical to one of these are not hidden
+    cluster: str | None = None  # a dask.distributed scheduler's address: grade there (grader.cluster)
 
 
 class _Terminated(BaseException):
@@ -104,25 +105,40 @@ def _outcome_incidents(report) -> list[tuple[str, str]]:
 
 def grade_entry(entry: archive.Entry, slot: int, ctx: _Context) -> dict:
     """Grade one submission in the sandbox; write its results.json and feedback.md; its row."""
+    row, data, feedback = grade_entry_data(entry, slot, ctx)
+    write_outputs(ctx.options.outdir, entry.id, data, feedback)
+    return row
+
+
+def write_outputs(outdir: Path, sid: str, data: dict, feedback: str) -> None:
+    out = Path(outdir) / sid
+    out.mkdir(parents=True, exist_ok=True)
+    write_json_data(data, out / RESULTS)
+    write_text(feedback, out / FEEDBACK)
+
+
+def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str | None = None, stage=None):
+    """Grade one submission in the sandbox: (gradebook row, results.json data, feedback.md text).
+
+    Writes nothing outside ``ctx.work_root``, so it runs the same on a cluster worker
+    (grader.cluster), where ``digest`` is the one computed from the original entry and ``stage``
+    may stand in for archive.stage."""
     from .remote import RemoteEvaluator, RemoteSubmission
     from .runner import grade
 
     started = time.monotonic()
-    out = ctx.options.outdir / entry.id
-    out.mkdir(parents=True, exist_ok=True)
-    digest = archive.content_digest(entry)
+    digest = digest or archive.content_digest(entry)
     stage_dir = Path(tempfile.mkdtemp(prefix="stage-", dir=ctx.work_root / "stage"))
     try:
         try:
-            folder = archive.stage(entry, stage_dir / "submission")
+            folder = (stage or archive.stage)(entry, stage_dir / "submission")
         except archive.NotGradable as exc:
             reason = str(exc)
             data = not_gradable_gradescope(reason)
             data["extra_data"] = {"status": gradebook.NOT_GRADABLE, "reason": reason, "digest": digest,
                                   "grading": ctx.grading}
-            write_json_data(data, out / RESULTS)
-            write_text(not_gradable_markdown(entry.id, reason), out / FEEDBACK)
-            return gradebook.make_row(entry.id, {}, gradebook.NOT_GRADABLE, reason, time.monotonic() - started)
+            return (gradebook.make_row(entry.id, {}, gradebook.NOT_GRADABLE, reason, time.monotonic() - started),
+                    data, not_gradable_markdown(entry.id, reason))
         session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
                                    budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
                                    parent_dir=ctx.work_root)
@@ -138,10 +154,9 @@ def grade_entry(entry: archive.Entry, slot: int, ctx: _Context) -> dict:
         status, reason = gradebook.status_of(session.incidents + _outcome_incidents(report))
         data = to_gradescope(report)
         data["extra_data"] = {"status": status, "reason": reason, "digest": digest, "grading": ctx.grading}
-        write_json_data(data, out / RESULTS)
-        write_text(render_markdown(report, status, reason), out / FEEDBACK)
         scores = {c: report.component_score(c)[0] for c in STUDENT_COMPONENTS}
-        return gradebook.make_row(entry.id, scores, status, reason, time.monotonic() - started)
+        return (gradebook.make_row(entry.id, scores, status, reason, time.monotonic() - started),
+                data, render_markdown(report, status, reason))
     finally:
         remove_tree(stage_dir)
 
@@ -270,6 +285,33 @@ def _grade_all(todo: list, rows: dict, options: BatchOptions) -> None:
         print(f"warning: {problem}", file=sys.stderr)
     if not runs:
         raise ValueError(f"{options.scenes}: no test scenes (test*.xml) found")
+    if options.cluster:
+        from .cluster import schedule
+        _collect(schedule(todo, runs, options, grading_digest(options.scenes)), rows, options, len(todo))
+        return
+    work_root, framework = make_work_root()
+    try:
+        ctx = _Context(runs, framework, options, private_roots(options, work_root), work_root, os.getpid(),
+                       grading_digest(options.scenes))
+        _collect(_schedule(todo, max(1, options.jobs), ctx), rows, options, len(todo))
+    finally:
+        remove_tree(str(work_root))
+
+
+def _collect(results, rows: dict, options: BatchOptions, total: int) -> None:
+    """Put each row into the gradebook, rewritten atomically, as it arrives."""
+    progress = _Progress(total, options.progress)
+    try:
+        for row in results:
+            rows[row["id"]] = row
+            gradebook.write(options.outdir / GRADEBOOK, rows)
+            progress.update(row)
+    finally:
+        progress.close()
+
+
+def make_work_root() -> tuple[Path, Framework]:
+    """A private folder for staging and sandboxes (with its pid, see _remove_stale_work_roots)."""
     _remove_stale_work_roots()
     work_root = Path(tempfile.mkdtemp(prefix="massspring-batch-"))
     (work_root / "pid").write_text(str(os.getpid()))
@@ -278,21 +320,17 @@ def _grade_all(todo: list, rows: dict, options: BatchOptions) -> None:
         for name, mode in (("stage", 0o700), ("sandbox", 0o711)):
             (work_root / name).mkdir()
             os.chmod(work_root / name, mode)
-        framework = Framework(work_root / "framework")
-        private = [REPO, options.submissions, options.outdir, options.scenes, work_root,
-                   Path(__file__).resolve().parent, Path(sys.modules["reference.scene_file"].__file__).resolve().parent]
-        ctx = _Context(runs, framework, options, [str(Path(p).resolve()) for p in private], work_root, os.getpid(),
-                       grading_digest(options.scenes))
-        progress = _Progress(len(todo), options.progress)
-        try:
-            for row in _schedule(todo, max(1, options.jobs), ctx):
-                rows[row["id"]] = row
-                gradebook.write(options.outdir / GRADEBOOK, rows)
-                progress.update(row)
-        finally:
-            progress.close()
-    finally:
+        return work_root, Framework(work_root / "framework")
+    except BaseException:
         remove_tree(str(work_root))
+        raise
+
+
+def private_roots(options: BatchOptions, work_root: Path) -> list[str]:
+    """Folders no submission may read: the grader, the class, the outputs, the scenes, the work root."""
+    private = [REPO, options.submissions, options.outdir, options.scenes, work_root,
+               Path(__file__).resolve().parent, Path(sys.modules["reference.scene_file"].__file__).resolve().parent]
+    return [str(Path(p).resolve()) for p in private]
 
 
 def _remove_stale_work_roots() -> None:

@@ -37,7 +37,18 @@ def add_parsers(sub) -> None:
     p.add_argument("--only", action="append", default=[], metavar="ID",
                    help="grade only this submission, even if already graded (repeatable)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar: one line per submission")
+    p.add_argument("--cluster", metavar="ADDRESS",
+                   help="grade on the dask.distributed cluster whose scheduler is at ADDRESS (e.g. tcp://host:8786; "
+                        "needs the extra: pip install \".[cluster]\"); --jobs is then ignored")
     p.set_defaults(run=run_batch)
+
+    c = sub.add_parser(
+        "cluster-check", help="check a dask cluster's workers before a batch",
+        description="Ask each worker of the dask.distributed cluster at ADDRESS for its massspring (version and code "
+                    "fingerprint), numpy and Python versions and say whether they match this machine's. Exit "
+                    "status 2 if one does not, or the cluster cannot be reached or has no workers.")
+    c.add_argument("address", metavar="ADDRESS", help="the scheduler's address, e.g. tcp://host:8786")
+    c.set_defaults(run=run_cluster_check)
 
     h = sub.add_parser(
         "handout", help="build the folder students receive",
@@ -83,11 +94,16 @@ def run_batch(args) -> int:
                            scenes=_folder(args.scenes or str(public), "scenes"), jobs=args.jobs,
                            timeout=args.timeout, memory_mb=args.memory, force=args.force, only=tuple(args.only),
                            progress=False if args.no_progress else None,
-                           public_scenes=public if public.is_dir() else None)
+                           public_scenes=public if public.is_dir() else None, cluster=args.cluster)
     try:
         return batch(options)
     except ValueError as exc:
         raise SceneError(str(exc)) from None
+
+
+def run_cluster_check(args) -> int:
+    from .cluster import cluster_check
+    return cluster_check(args.address)
 
 
 def run_handout(args) -> int:

@@ -1,0 +1,134 @@
+"""``massspring batch --cluster`` through a 2-worker LocalCluster (separate processes on this
+machine): the same gradebook and outputs as local mode; resume and --only behave the same;
+``massspring cluster-check`` passes against it and fails against nothing."""
+import json
+import re
+
+import pytest
+
+from tests.adversarial.build import add_corpus
+from tests.grader.test_batch import read_book, run_batch
+
+distributed = pytest.importorskip("distributed", reason="the cluster extra (dask, distributed) is not installed")
+
+CLASS = ("correct", "spring_sign_flipped", "drag_sign_flipped", "syntax_error")
+
+
+def strip(rows):
+    return {sid: {k: v for k, v in row.items() if k != "seconds"} for sid, row in rows.items()}
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None,
+                                  worker_dashboard_address=None) as local:
+        yield local
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory, small_scenes, cluster):
+    root = tmp_path_factory.mktemp("cluster")
+    klass = root / "class"
+    klass.mkdir()
+    for name in CLASS:
+        add_corpus(name, klass, zipped=name == "drag_sign_flipped")
+    run_batch(klass, "-o", root / "local", "--scenes", small_scenes, "--jobs", "2")
+    done = run_batch(klass, "-o", root / "cluster", "--scenes", small_scenes, "--cluster", cluster.scheduler_address)
+    return {"class": klass, "root": root, "scenes": small_scenes, "address": cluster.scheduler_address,
+            "stdout": done.stdout}
+
+
+def test_the_cluster_gradebook_equals_the_local_one(graded):
+    local, remote = read_book(graded["root"] / "local"), read_book(graded["root"] / "cluster")
+    assert set(remote) == set(CLASS)
+    assert strip(remote) == strip(local)
+    assert remote["correct"]["total"] == "100.00" and remote["syntax_error"]["status"] == "graded"
+    lines = (graded["root"] / "cluster" / "gradebook.csv").read_text().splitlines()
+    assert lines[1:] == sorted(lines[1:])
+
+
+def untimed(text: str) -> str:
+    return re.sub(r'"execution_time": [0-9.e+-]+', "", re.sub(r"\(\d+(\.\d+)? s\)", "", text))
+
+
+def test_the_outputs_are_written_here_as_in_local_mode(graded):
+    for sid in CLASS:
+        local, remote = graded["root"] / "local" / sid, graded["root"] / "cluster" / sid
+        for name in ("feedback.md", "results.json"):
+            assert untimed((remote / name).read_text()) == untimed((local / name).read_text()), (sid, name)
+        assert json.loads((remote / "results.json").read_text())["extra_data"]["status"] == read_book(
+            graded["root"] / "cluster")[sid]["status"]
+
+
+def test_resume_and_only_through_the_cluster(graded):
+    out = graded["root"] / "cluster"
+    before = (out / "gradebook.csv").read_text()
+    done = run_batch(graded["class"], "-o", out, "--scenes", graded["scenes"], "--cluster", graded["address"])
+    assert "already graded" in done.stderr and (out / "gradebook.csv").read_text() == before
+    seconds = {sid: row["seconds"] for sid, row in read_book(out).items()}
+    run_batch(graded["class"], "-o", out, "--scenes", graded["scenes"], "--cluster", graded["address"],
+              "--only", "spring_sign_flipped")
+    after = read_book(out)
+    assert strip(after) == strip(read_book(graded["root"] / "local"))
+    del seconds["spring_sign_flipped"]
+    assert {sid: after[sid]["seconds"] for sid in seconds} == seconds  # the others were not regraded
+
+
+def test_cluster_check_passes_against_it(graded):
+    import subprocess
+    import sys
+    done = subprocess.run([sys.executable, "-m", "reference.cli", "cluster-check", graded["address"]],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.count("compatible") == 3 and "numpy" in done.stdout  # two workers, and the verdict
+
+
+def test_cluster_check_fails_when_unreachable():
+    import subprocess
+    import sys
+    done = subprocess.run([sys.executable, "-m", "reference.cli", "cluster-check", "tcp://127.0.0.1:9"],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2 and "cannot reach" in done.stderr
+
+
+def test_an_incompatible_worker_is_reported():
+    from grader.cluster import _problems, versions
+    here = versions()
+    assert _problems(here, dict(here)) == []
+    assert any("numpy" in p for p in _problems(here, {**here, "numpy": "1.0.0"}))
+    assert any("massspring" in p for p in _problems(here, {**here, "code": "0" * 12}))
+
+
+def test_a_killed_worker_costs_only_a_retry(graded, tmp_path, cluster):
+    """Kill one worker process while it grades: the batch still ends with the complete gradebook."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    from tests.grader.conftest import REPO
+
+    klass = tmp_path / "class"
+    klass.mkdir()
+    for name in CLASS:
+        add_corpus(name, klass, zipped=name == "drag_sign_flipped")
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "reference.cli", "batch", str(klass), "-o", str(out), "--scenes",
+           str(graded["scenes"]), "--cluster", graded["address"], "--no-progress"]
+    process = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    killed = None
+    with distributed.Client(graded["address"]) as client:
+        deadline = time.monotonic() + 60
+        while killed is None and time.monotonic() < deadline and process.poll() is None:
+            busy = [w for w, keys in client.processing().items() if any(str(k).startswith("grade-") for k in keys)]
+            if busy:
+                pid = client.run(os.getpid, workers=busy[:1])[busy[0]]
+                time.sleep(0.5)  # into the submission, not its first line
+                os.kill(pid, signal.SIGKILL)
+                killed = pid
+            time.sleep(0.05)
+    stdout, stderr = process.communicate(timeout=240)
+    assert killed is not None, "no worker was busy grading"
+    assert process.returncode == 0, stderr[-3000:]
+    book = read_book(out)
+    assert strip(book) == strip(read_book(graded["root"] / "local"))  # complete, and no crashed row
