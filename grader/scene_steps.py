@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from reference._motion import free_inverse_mass
 from reference.simulation import settings_for
 
 from .check_failed import CheckFailed
@@ -57,10 +58,7 @@ def force_params(spec, component: str) -> dict:
 def masses(spec) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(m, 1/m with 0 on fixed entries, fixed entries), as reference.scene.Scene has them."""
     m = np.repeat(spec.mass.astype(np.float64), 2)
-    fixed_dofs = np.flatnonzero(np.repeat(spec.fixed, 2))
-    with np.errstate(divide="ignore"):
-        inverse = 1.0 / m
-    inverse[fixed_dofs] = 0.0
+    inverse, fixed_dofs = free_inverse_mass(m, spec.fixed)
     return m, inverse, fixed_dofs
 
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._motion import free_inverse_mass
 from .scene_file import SceneSpec
 
 
@@ -31,7 +32,6 @@ class Scene:
         self.particle_tags = list(spec.particle_tags)
         self.particle_color = spec.particle_color.copy()
         self.edge_color = spec.edge_color.copy()
-        self.fixed_dofs = np.flatnonzero(np.repeat(self.fixed, 2))
         self.update_masses()
 
     @property
@@ -44,10 +44,7 @@ class Scene:
 
     def update_masses(self) -> None:
         """Recompute cached 1/m; call after changing ``m`` (fixed entries are 0: no acceleration)."""
-        with np.errstate(divide="ignore"):
-            inverse = 1.0 / self.m
-        inverse[self.fixed_dofs] = 0.0
-        self.inverse_mass = inverse
+        self.inverse_mass, self.fixed_dofs = free_inverse_mass(self.m, self.fixed)
 
     def grad_u(self) -> np.ndarray:
         """gradU of every force at the current state, as a new array."""
