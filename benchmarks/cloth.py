@@ -18,9 +18,9 @@ import time
 import _common as c
 from cloth_scene import cloth_xml
 
-from reference.components import build_scene
-from reference.scene_file import load_scene
-from reference.simulation import make_integrator, run, settings_for
+from massspring.reference.components import build_scene
+from massspring.reference.scene_file import load_scene
+from massspring.reference.simulation import make_integrator, run, settings_for
 
 CXX_STEP = 0.47 / 1000  # the compiled tool's 0.47 s for 1000 steps, parsing included
 CXX_PROCESS_1000 = 0.47

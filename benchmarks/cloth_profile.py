@@ -22,12 +22,12 @@ import numpy as np
 import _common as c
 from cloth_scene import cloth_xml
 
-from reference._pairs import PairIncidence
-from reference.components import REFERENCE, build_scene
-from reference.scene_file import parse_scene
-from reference.simple_gravity_force import SimpleGravityForce
-from reference.spring_force import SpringForce
-from reference.symplectic_euler import SymplecticEuler
+from massspring.reference.pairs import PairIncidence
+from massspring.reference.components import REFERENCE, build_scene
+from massspring.reference.scene_file import parse_scene
+from massspring.reference.simple_gravity_force import SimpleGravityForce
+from massspring.reference.solution.spring_force import SpringForce
+from massspring.reference.solution.symplectic_euler import SymplecticEuler
 
 DT = 0.001
 CALLS = 300

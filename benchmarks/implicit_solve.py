@@ -17,10 +17,10 @@ import timeit
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from reference.components import build_scene  # noqa: E402
-from reference.jacobian import implicit_matrix, solve  # noqa: E402
-from reference.linearized_implicit_euler import LinearizedImplicitEuler  # noqa: E402
-from reference.scene_file import parse_scene  # noqa: E402
+from massspring.reference.components import build_scene  # noqa: E402
+from massspring.reference.jacobian import implicit_matrix, solve  # noqa: E402
+from massspring.reference.linearized_implicit_euler import LinearizedImplicitEuler  # noqa: E402
+from massspring.reference.scene_file import parse_scene  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cloth_scene import cloth_xml  # noqa: E402

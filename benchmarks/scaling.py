@@ -17,9 +17,9 @@ import numpy as np
 import _common as c
 from cloth_scene import cloth_xml
 
-from reference.components import build_scene
-from reference.scene_file import parse_scene
-from reference.simulation import make_integrator
+from massspring.reference.components import build_scene
+from massspring.reference.scene_file import parse_scene
+from massspring.reference.simulation import make_integrator
 
 SIDES = (3, 10, 32, 100, 316)
 INTEGRATORS = ("explicit-euler", "symplectic-euler")

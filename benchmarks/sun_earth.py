@@ -14,9 +14,9 @@ import time
 
 import _common as c
 
-from reference.components import build_scene
-from reference.scene_file import load_scene
-from reference.simulation import make_integrator, run, settings_for
+from massspring.reference.components import build_scene
+from massspring.reference.scene_file import load_scene
+from massspring.reference.simulation import make_integrator, run, settings_for
 
 SCENES = {"explicit-euler": c.ASSETS / "GravityTests" / "test00explicit.xml",
           "symplectic-euler": c.ASSETS / "GravityTests" / "test00symplectic.xml"}

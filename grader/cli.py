@@ -5,13 +5,7 @@ import os
 import sys
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
-
-
-def _default(name: str) -> str:
-    """A folder of the repository: beside the package when run from a clone, else in the cwd."""
-    beside = REPO / name
-    return str(beside if beside.is_dir() else Path.cwd() / name)
+from massspring.reference import package
 
 
 def add_parsers(sub) -> None:
@@ -33,15 +27,15 @@ def add_parsers(sub) -> None:
 
 
 def run_grade(args) -> int:
-    from reference.scene_file import SceneError
+    from massspring.reference.scene_file import SceneError
 
-    from .report import render_text, use_colour, write_json
-    from .runner import grade, reference_runs, reference_submission
-    from .submission import load_submission
+    from massspring.grader.report.render import render_text, use_colour, write_json
+    from massspring.grader.runner import grade, reference_runs, reference_submission
+    from massspring.grader.worker.submission import load_submission
 
-    from .stored import stored_only
+    from massspring.grader.oracle.stored import stored_only
 
-    scenes = args.scenes or _default("assets")
+    scenes = args.scenes or str(package.assets())
     if not os.path.isdir(scenes):
         raise SceneError(f"{scenes}: no such folder of scenes")
     if args.reference and stored_only():
@@ -49,7 +43,7 @@ def run_grade(args) -> int:
     if args.reference:
         submission = reference_submission()
     else:
-        folder = args.submission or _default("student_template")
+        folder = args.submission or str(package.student_template())
         if not os.path.isdir(folder):
             raise SceneError(f"{folder}: no such submission folder (expected a folder with the four .py files)")
         submission = load_submission(folder)

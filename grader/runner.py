@@ -13,16 +13,18 @@ import os
 import time
 from pathlib import Path
 
-from reference.components import REFERENCE, STUDENT_COMPONENTS, Components, force_kinds
-from reference.scene_file import SceneError, load_scene
+from massspring.reference.components import REFERENCE, Components, force_kinds
+from massspring.reference import package
+from massspring.reference.contract import COMPONENT_NAMES
+from massspring.reference.scene_file import SceneError, load_scene
 
-from .force_checks import FORCE_CHECKS
-from .guard import FAILED, TIMED_OUT, Outcome, guarded
-from .integrator_checks import INTEGRATOR_CHECKS
-from .results import CheckResult, GradeReport, assign_points, load_weights
-from .scene_checks import ReferenceRun, compare_steps, free_run_divergence, scene_name
-from .scene_steps import STEP_RULES, LocalEvaluator, candidate_steps
-from .submission import Submission, load_submission
+from massspring.grader.checks.force_checks import FORCE_CHECKS
+from massspring.grader.checks.guard import FAILED, TIMED_OUT, Outcome, guarded
+from massspring.grader.checks.integrator_checks import INTEGRATOR_CHECKS
+from massspring.grader.report.results import CheckResult, GradeReport, assign_points, load_weights
+from massspring.grader.oracle.scene_checks import ReferenceRun, compare_steps, free_run_divergence, scene_name
+from massspring.grader.oracle.scene_steps import STEP_RULES, LocalEvaluator, candidate_steps
+from massspring.grader.worker.submission import Submission, load_submission
 
 PROPERTY_CHECKS = {**FORCE_CHECKS, **INTEGRATOR_CHECKS}
 PROPERTY_LIMIT = 5.0  # seconds per property check (a correct one takes about 0.1 s)
@@ -33,7 +35,7 @@ SCENE_LIMIT_BASE = 20.0
 def components_exercised(run: ReferenceRun) -> list[str]:
     """The student components a scene grades: its forces (with the explicit or symplectic Euler
     step; the implicit integrators would need Jacobians students do not write) and its integrator."""
-    kinds = [k for k in force_kinds(run.spec) if k in STUDENT_COMPONENTS] if run.spec.integrator in STEP_RULES else []
+    kinds = [k for k in force_kinds(run.spec) if k in COMPONENT_NAMES] if run.spec.integrator in STEP_RULES else []
     if run.spec.integrator == "symplectic-euler":
         kinds.append("SymplecticEuler")
     return kinds
@@ -49,7 +51,7 @@ def reference_runs(folder, names_root=None, hidden=False) -> tuple[list[Referenc
     (no reference solution) loaded from the stored data beside each scene (grader.stored).
     Unreadable scenes are reported, not fatal. ``hidden``: True, False, or a function of the
     scene's path saying whether it is hidden."""
-    from .stored import load_or_compute
+    from massspring.grader.oracle.stored import load_or_compute
 
     runs, problems = [], []
     root = names_root or folder
@@ -66,12 +68,12 @@ def reference_runs(folder, names_root=None, hidden=False) -> tuple[list[Referenc
 
 
 def reference_submission() -> Submission:
-    return Submission(folder=Path(__file__).resolve().parents[1] / "reference",
-                      classes={c: getattr(REFERENCE, c) for c in STUDENT_COMPONENTS})
+    return Submission(folder=package.solution(),
+                      classes={c: getattr(REFERENCE, c) for c in COMPONENT_NAMES})
 
 
 def grade(submission: Submission, runs: list[ReferenceRun], hidden: bool = False,
-          free_run: bool = True, components: tuple[str, ...] = STUDENT_COMPONENTS, evaluator=None) -> GradeReport:
+          free_run: bool = True, components: tuple[str, ...] = COMPONENT_NAMES, evaluator=None) -> GradeReport:
     """Grade ``components`` of ``submission`` (all four unless told) on ``runs``.
 
     ``hidden`` makes every scene hidden (otherwise each run's own ``hidden`` counts).

@@ -10,13 +10,14 @@ import importlib
 import os
 import sys
 
-from .scene_file import INTEGRATORS, SceneError
+from massspring.reference.scene_file import INTEGRATORS, SceneError
 
 EXIT_USER_ERROR = 2
 EXIT_BLOW_UP = 3
 # Each module adds its subcommands with ``add_parsers(sub)`` and imports its heavy parts
 # only when its command runs, so ``massspring simulate`` starts as fast as it can.
-COMMAND_MODULES = ("grader.cli", "reference.render.cli", "reference.bench.cli", "grader.instructor_cli")
+COMMAND_MODULES = ("massspring.grader.cli", "massspring.reference.render.cli", "massspring.reference.bench.cli",
+                   "massspring.grader.instructor.cli")
 
 
 def _simulate_parser(sub) -> None:
@@ -36,12 +37,12 @@ def _simulate_parser(sub) -> None:
 
 
 def _run_simulate(args) -> int:
-    from .implicit_euler import NewtonDidNotConverge
-    from .simulation import SimulationBlowUp, settings_for, simulate_spec
-    from .scene_file import load_scene
-    from .trajectory import TrajectoryError, format_of, open_writer
-    from .progress import progress_bar
-    from .summary import print_summary
+    from massspring.reference.implicit_euler import NewtonDidNotConverge
+    from massspring.reference.simulation import SimulationBlowUp, settings_for, simulate_spec
+    from massspring.reference.scene_file import load_scene
+    from massspring.reference.trajectory import TrajectoryError, format_of, open_writer
+    from massspring.reference.progress import progress_bar
+    from massspring.reference.summary import print_summary
 
     spec = load_scene(args.scene)
     for warning in spec.warnings:
@@ -87,7 +88,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from .trajectory import TrajectoryError
+    from massspring.reference.trajectory import TrajectoryError
 
     parser = build_parser()
     args = parser.parse_args(argv)

@@ -10,19 +10,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from .drag_damping_force import DragDampingForce
-from .explicit_euler import ExplicitEuler
-from .gravitational_force import GravitationalForce
-from .implicit_euler import ImplicitEuler
-from .linearized_implicit_euler import LinearizedImplicitEuler
-from .scene import Scene
-from .scene_file import SceneSpec
-from .simple_gravity_force import SimpleGravityForce
-from .spring_force import SpringForce
-from .symplectic_euler import SymplecticEuler
-
-STUDENT_COMPONENTS = ("SpringForce", "GravitationalForce", "DragDampingForce", "SymplecticEuler")
-
+from massspring.reference.solution.drag_damping_force import DragDampingForce
+from massspring.reference.explicit_euler import ExplicitEuler
+from massspring.reference.solution.gravitational_force import GravitationalForce
+from massspring.reference.implicit_euler import ImplicitEuler
+from massspring.reference.linearized_implicit_euler import LinearizedImplicitEuler
+from massspring.reference.scene import Scene
+from massspring.reference.scene_file import SceneSpec
+from massspring.reference.simple_gravity_force import SimpleGravityForce
+from massspring.reference.solution.spring_force import SpringForce
+from massspring.reference.solution.symplectic_euler import SymplecticEuler
 
 @dataclass(frozen=True)
 class Components:

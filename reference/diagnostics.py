@@ -147,9 +147,9 @@ def stiffest_vibration(spec) -> Vibration | None:
 def _scene_mode(spec) -> tuple[float, float, int] | None:
     """(omega, gamma, particle) of the largest eigenvalue of M^-1 K of the springs at the initial
     positions, or None if the scene is too large, has no such vibration, or it cannot be found."""
-    from .drag_damping_force import DragDampingForce
-    from .jacobian import Jacobian, add_jacobians_v, add_jacobians_x
-    from .spring_force import SpringForce
+    from massspring.reference.solution.drag_damping_force import DragDampingForce
+    from massspring.reference.jacobian import Jacobian, add_jacobians_v, add_jacobians_x
+    from massspring.reference.solution.spring_force import SpringForce
 
     free = ~np.repeat(spec.fixed, 2)
     count = int(free.sum())

@@ -1,7 +1,7 @@
 """Explicit (forward) Euler: x' = x + h v ; v' = v + h M^-1 F(x, v)."""
 from __future__ import annotations
 
-from ._motion import fixed_dofs, inverse_mass
+from massspring.reference.motion import fixed_dofs, inverse_mass
 
 
 class ExplicitEuler:

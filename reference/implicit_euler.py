@@ -31,8 +31,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._motion import fixed_dofs
-from .jacobian import implicit_matrix, solve
+from massspring.reference.motion import fixed_dofs
+from massspring.reference.jacobian import implicit_matrix, solve
 
 RTOL = 1e-12  # relative velocity update at which Newton has converged
 POSITION_ULPS = 1e-15  # about 4.5 machine epsilons of the position scale

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._motion import fixed_dofs
+from massspring.reference.motion import fixed_dofs
 
 DENSE_MAX_DOFS = 100  # dense assembly and solve up to here; sparse wins from about 128-200 (benchmarks/implicit_solve.py)
 

@@ -13,8 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._motion import fixed_dofs
-from .jacobian import implicit_matrix, solve
+from massspring.reference.motion import fixed_dofs
+from massspring.reference.jacobian import implicit_matrix, solve
 
 
 class LinearizedImplicitEuler:

@@ -16,8 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._motion import free_inverse_mass
-from .scene_file import SceneSpec
+from massspring.reference.motion import free_inverse_mass
+from massspring.reference.scene_file import SceneSpec
 
 
 class Scene:

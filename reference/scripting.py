@@ -1,6 +1,6 @@
 """Scene scripting: a callback registered for a scene tag runs after every step.
 
-    from reference.scripting import script
+    from massspring.reference.scripting import script
 
     @script("ParticleFountain")
     def fountain(scene, t, rng):

@@ -7,12 +7,12 @@ from typing import Callable
 
 import numpy as np
 
-from .components import REFERENCE, Components, build_scene
-from .watch import BlowUpWatch
-from .implicit_euler import NewtonDidNotConverge
-from .scene import Scene
-from .scene_file import SceneError, SceneSpec, steps_for
-from .scripting import scene_rng, script_for
+from massspring.reference.components import REFERENCE, Components, build_scene
+from massspring.reference.watch import BlowUpWatch
+from massspring.reference.implicit_euler import NewtonDidNotConverge
+from massspring.reference.scene import Scene
+from massspring.reference.scene_file import SceneError, SceneSpec, steps_for
+from massspring.reference.scripting import scene_rng, script_for
 
 INTEGRATOR_CLASSES = {"explicit-euler": "ExplicitEuler", "symplectic-euler": "SymplecticEuler",
                       "linearized-implicit-euler": "LinearizedImplicitEuler", "implicit-euler": "ImplicitEuler"}

@@ -172,7 +172,7 @@ class BlowUpWatch:
         n0, x0, v0 = self._checkpoint if start is None else start
         if self.scripted or n0 >= step:
             return None
-        from .diagnostics import gravitation_time_scales
+        from massspring.reference.diagnostics import gravitation_time_scales
 
         spec = self.scene.spec
         sim = copy.copy(self.scene)
@@ -208,7 +208,7 @@ class BlowUpWatch:
     def _cause(self, x: np.ndarray, v: np.ndarray, step: int, newton: bool = False, closest=None) -> str:
         """'likely cause: ...' for a run that went wrong from the finite state (x, v) after ``step``."""
         if self._explainer is None:
-            from .diagnostics import Explainer
+            from massspring.reference.diagnostics import Explainer
 
             self._explainer = Explainer(self.scene, self.name, self.dt)
         return self._explainer.cause(x, v, step, newton=newton, closest=closest, grown=self._grown(x, v))

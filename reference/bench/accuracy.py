@@ -45,7 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .analytic import INTEGRATORS, NoClosedForm, Solution, frame_energies, frame_momenta, solution_for
+from massspring.reference.bench.analytic import INTEGRATORS, NoClosedForm, Solution, frame_energies, frame_momenta, solution_for
 
 REPEATS = 5  # wall time: the minimum over this many runs
 POINTS = 11  # time steps per scene and integrator
@@ -58,13 +58,12 @@ DISCRETE_STEPS = 64  # h = T / 64 for the exact discrete comparison
 DISCRETE_TOLERANCE = 1e-9  # agreement (relative to L) that counts as exact to rounding
 SHORT = {"explicit-euler": "explicit", "symplectic-euler": "symplectic",
          "linearized-implicit-euler": "linearized", "implicit-euler": "implicit"}
-REPO = Path(__file__).resolve().parents[2]
 
 
 def default_scenes(folder: str) -> Path:
-    """assets/<folder> beside the package when run from a clone, else in the current directory."""
-    beside = REPO / "assets" / folder
-    return beside if beside.is_dir() else Path.cwd() / "assets" / folder
+    """A folder of the bundled scenes."""
+    from massspring.reference import package
+    return package.assets() / folder
 
 
 @dataclass
@@ -121,15 +120,15 @@ class CaseReport:
 # --- running ----------------------------------------------------------------------------------
 
 def _fresh(spec, integrator: str):
-    from ..components import build_scene
-    from ..simulation import make_integrator
+    from massspring.reference.components import build_scene
+    from massspring.reference.simulation import make_integrator
 
     return build_scene(spec), make_integrator(integrator)
 
 
 def time_steps(spec, integrator: str, h: float, steps: int, repeats: int = REPEATS) -> float | None:
     """Minimum wall time over ``repeats`` runs of ``steps`` steps; None if Newton fails or repeats is 0."""
-    from ..implicit_euler import NewtonDidNotConverge
+    from massspring.reference.implicit_euler import NewtonDidNotConverge
 
     if repeats < 1:
         return None
@@ -150,7 +149,7 @@ def time_steps(spec, integrator: str, h: float, steps: int, repeats: int = REPEA
 
 def trajectory(spec, integrator: str, h: float, steps: int) -> tuple[np.ndarray, np.ndarray, int | None]:
     """Frames (steps + 1, 2N) of x and v, and the step where Newton failed (the frames stop there)."""
-    from ..implicit_euler import NewtonDidNotConverge
+    from massspring.reference.implicit_euler import NewtonDidNotConverge
 
     scene, integ = _fresh(spec, integrator)
     X = np.empty((steps + 1, len(scene.x)))
@@ -169,9 +168,9 @@ def trajectory(spec, integrator: str, h: float, steps: int) -> tuple[np.ndarray,
 def measure(spec, solution: Solution, integrator: str, steps: int, duration: float,
             repeats: int = REPEATS) -> Point:
     """Run, time and score one point of the sweep."""
-    from ..components import build_scene
-    from ..watch import energy_scale
-    from .stability import STABLE_GROWTH
+    from massspring.reference.components import build_scene
+    from massspring.reference.watch import energy_scale
+    from massspring.reference.bench.stability import STABLE_GROWTH
 
     h = duration / steps
     X, V, failed = trajectory(spec, integrator, h, steps)
@@ -234,7 +233,7 @@ def run_case(path, integrators=INTEGRATORS, points: int = POINTS, repeats: int =
              first: int | None = None, progress=None) -> CaseReport:
     """The sweep for one scene file: ``points`` step counts from ``first`` (default FIRST_STEPS of
     the scene's kind) up, doubling; ``repeats`` = 0 skips the timing."""
-    from ..scene_file import load_scene
+    from massspring.reference.scene_file import load_scene
 
     spec = load_scene(path)
     solution = solution_for(spec)
@@ -257,7 +256,7 @@ def analytic_scenes(folder=None) -> list[Path]:
     folder = Path(folder) if folder else default_scenes("Analytic")
     scenes = sorted(p for p in folder.glob("*.xml") if not p.name.startswith("test"))
     if not scenes:
-        from ..scene_file import SceneError
+        from massspring.reference.scene_file import SceneError
         raise SceneError(f"{folder}: no scenes with closed forms (*.xml) found; pass --scenes DIR")
     return scenes
 
@@ -408,7 +407,7 @@ def add_parser(sub) -> None:
 
 
 def main(args) -> int:
-    from ..scene_file import SceneError
+    from massspring.reference.scene_file import SceneError
 
     if args.repeats < 1:
         raise SceneError(f"--repeats {args.repeats}: expected a whole number >= 1")

@@ -276,7 +276,7 @@ def _zeros_but(spec, parts: dict[int, np.ndarray]) -> np.ndarray:
 
 
 def _spring_solution(spec) -> Solution:
-    from ..diagnostics import stability_limit
+    from massspring.reference.diagnostics import stability_limit
 
     if len(spec.spring_k) != 1 or spec.num_particles != 2 or spec.fixed.sum() != 1:
         raise NoClosedForm(f"{spec.path}: the spring closed form needs exactly one spring, from a fixed particle to "

@@ -48,8 +48,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .accuracy import SHORT, _table, default_scenes
-from .analytic import INTEGRATORS
+from massspring.reference.bench.accuracy import SHORT, _table, default_scenes
+from massspring.reference.bench.analytic import INTEGRATORS
 
 STABLE_GROWTH = 100.0  # a stable run's energy stays at most E0 + STABLE_GROWTH * S
 STEPS = 10_000
@@ -112,7 +112,7 @@ class CaseResult:
 def theory_for(spec) -> Theory:
     """Closed-form stability data: a single spring (two-particle formula), a particle held by many
     springs to fixed anchors (the 2x2 stiffness of all of them), or a two-body encounter."""
-    from ..diagnostics import spring_vibrations, stability_limit
+    from massspring.reference.diagnostics import spring_vibrations, stability_limit
 
     if len(spec.gravitation_G) and not len(spec.spring_k):
         return _encounter_theory(spec)
@@ -147,7 +147,7 @@ def theory_for(spec) -> Theory:
 
 
 def _encounter_theory(spec) -> Theory:
-    from .analytic import KeplerOrbit
+    from massspring.reference.bench.analytic import KeplerOrbit
 
     (i, j), G = (int(q) for q in spec.gravitation_pairs[0]), float(spec.gravitation_G[0])
     m = spec.mass
@@ -168,10 +168,10 @@ def _encounter_theory(spec) -> Theory:
 
 def stable(spec, integrator: str, h: float, steps: int = STEPS) -> bool:
     """Whether ``steps`` steps of size h keep the state finite and E <= E0 + STABLE_GROWTH * S."""
-    from ..components import build_scene
-    from ..watch import energy_scale
-    from ..implicit_euler import NewtonDidNotConverge
-    from ..simulation import make_integrator
+    from massspring.reference.components import build_scene
+    from massspring.reference.watch import energy_scale
+    from massspring.reference.implicit_euler import NewtonDidNotConverge
+    from massspring.reference.simulation import make_integrator
 
     scene = build_scene(spec)
     step = make_integrator(integrator).step
@@ -253,8 +253,8 @@ def largest_stable(is_stable, h_ref: float, tolerance: float = TOLERANCE, low: f
 
 
 def run_case(path, integrators=INTEGRATORS, steps: int = STEPS, tolerance: float = TOLERANCE) -> CaseResult:
-    from ..diagnostics import stiffest_vibration
-    from ..scene_file import load_scene
+    from massspring.reference.diagnostics import stiffest_vibration
+    from massspring.reference.scene_file import load_scene
 
     path = Path(path)
     if path.stem in NOT_BISECTED:
@@ -283,7 +283,7 @@ def hard_cases(folder=None) -> list[Path]:
     folder = Path(folder) if folder else default_scenes("HardCases")
     scenes = sorted(p for p in folder.glob("*.xml") if not p.name.startswith("test"))
     if not scenes:
-        from ..scene_file import SceneError
+        from massspring.reference.scene_file import SceneError
         raise SceneError(f"{folder}: no hard-case scenes (*.xml) found; pass --scenes DIR")
     return scenes
 

@@ -10,7 +10,7 @@ import argparse
 import sys
 import time
 
-from ..scene_file import INTEGRATORS
+from massspring.reference.scene_file import INTEGRATORS
 
 EXIT_USER_ERROR = 2
 EXIT_BLOW_UP = 3
@@ -87,8 +87,8 @@ def add_parsers(sub) -> None:
 def _guarded(command):
     """Report a missing extra or a bad request as one line and exit status 2."""
     def guarded(args) -> int:
-        from ._extras import MissingExtra
-        from .errors import RenderError
+        from massspring.reference.render._extras import MissingExtra
+        from massspring.reference.render.errors import RenderError
 
         try:
             return command(args)
@@ -100,7 +100,7 @@ def _guarded(command):
 
 
 def _load(args):
-    from ..scene_file import load_scene
+    from massspring.reference.scene_file import load_scene
 
     spec = load_scene(args.scene)
     for warning in spec.warnings:
@@ -111,13 +111,13 @@ def _load(args):
 def run_render(args) -> int:
     import numpy as np
 
-    from ..progress import progress_bar
-    from ..simulation import settings_for
-    from ._extras import require
-    from .errors import RenderError
-    from .movie import check_writable, mp4_or_fallback, output_kind
-    from .recording import frame_times, record
-    from .viewport import Viewport, fit
+    from massspring.reference.progress import progress_bar
+    from massspring.reference.simulation import settings_for
+    from massspring.reference.render._extras import require
+    from massspring.reference.render.errors import RenderError
+    from massspring.reference.render.movie import check_writable, mp4_or_fallback, output_kind
+    from massspring.reference.render.recording import frame_times, record
+    from massspring.reference.render.viewport import Viewport, fit
 
     out = args.output
     kind = output_kind(out)
@@ -160,15 +160,15 @@ def run_render(args) -> int:
 
 
 def _write(rec, viewport, kind: str, out: str, args, chosen: int | None) -> int:
-    from ..progress import progress_bar
+    from massspring.reference.progress import progress_bar
 
     if kind == "html":
-        from .html_player import write_player
+        from massspring.reference.render.html_player import write_player
 
         write_player(rec, viewport, args.size, args.fps, out)
         return rec.frames
-    from .movie import write_folder, write_gif, write_mp4, write_png
-    from .raster import Painter
+    from massspring.reference.render.movie import write_folder, write_gif, write_mp4, write_png
+    from massspring.reference.render.raster import Painter
 
     painter = Painter(rec, viewport, args.size, show_time=not args.no_time)
     if kind == "png":
@@ -192,12 +192,12 @@ def _write(rec, viewport, kind: str, out: str, args, chosen: int | None) -> int:
 
 
 def run_plot(args) -> int:
-    from ..progress import progress_bar
-    from ..simulation import settings_for
-    from ._extras import require
-    from .history import run_history
-    from .movie import check_writable
-    from .plot import ORBIT_INTEGRATORS, energy_figure, is_two_body_gravitation, save_figure
+    from massspring.reference.progress import progress_bar
+    from massspring.reference.simulation import settings_for
+    from massspring.reference.render._extras import require
+    from massspring.reference.render.history import run_history
+    from massspring.reference.render.movie import check_writable
+    from massspring.reference.render.plot import ORBIT_INTEGRATORS, energy_figure, is_two_body_gravitation, save_figure
 
     require("matplotlib", "massspring plot")
     check_writable(args.output, "png")

@@ -11,9 +11,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..components import REFERENCE, Components, build_scene
-from ..scene_file import SceneSpec
-from ..simulation import RunSettings, SimulationBlowUp, make_integrator, run
+from massspring.reference.components import REFERENCE, Components, build_scene
+from massspring.reference.scene_file import SceneSpec
+from massspring.reference.simulation import RunSettings, SimulationBlowUp, make_integrator, run
 
 MAX_POINTS = 4000
 

@@ -13,10 +13,10 @@ import os
 
 import numpy as np
 
-from ._player_template import PAGE
-from .errors import RenderError
-from .raster import readout_color
-from .viewport import Viewport
+from massspring.reference.render._player_template import PAGE
+from massspring.reference.render.errors import RenderError
+from massspring.reference.render.raster import readout_color
+from massspring.reference.render.viewport import Viewport
 
 
 def _b64(array: np.ndarray, dtype: str) -> str:

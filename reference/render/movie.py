@@ -13,8 +13,8 @@ from typing import Iterable
 
 import numpy as np
 
-from ._extras import available, require
-from .errors import RenderError
+from massspring.reference.render._extras import available, require
+from massspring.reference.render.errors import RenderError
 
 KINDS = {".mp4": "mp4", ".gif": "gif", ".png": "png", ".html": "html", ".htm": "html"}
 MP4_QUALITY = 7  # imageio-ffmpeg's 1..10 scale; 7 is x264's crf 15, crisp for flat colours

@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._extras import require
-from .errors import RenderError
-from .history import History
+from massspring.reference.render._extras import require
+from massspring.reference.render.errors import RenderError
+from massspring.reference.render.history import History
 
 LABELS = {"explicit-euler": "explicit Euler", "symplectic-euler": "symplectic Euler",
           "linearized-implicit-euler": "linearized implicit Euler", "implicit-euler": "implicit Euler"}

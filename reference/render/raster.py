@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._extras import require
-from .viewport import Viewport
+from massspring.reference.render._extras import require
+from massspring.reference.render.viewport import Viewport
 
 SUPERSAMPLE = 3
 MIN_RADIUS_PX = 1.0  # smallest disc radius drawn, in output pixels

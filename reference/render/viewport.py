@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import RenderError
+from massspring.reference.render.errors import RenderError
 
 MARGIN = 0.04  # fraction of the fitted size added on every side
 MIN_EXTENT = 1e-6  # a viewport is at least this wide (world units), so a lone particle still shows

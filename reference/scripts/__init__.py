@@ -4,6 +4,6 @@
 scene such as ``assets/ParticleFountain.xml`` finds its script without any import by the user.
 To add one: write ``my_scene.py`` with an ``@script("MyTag")`` callback and import it here.
 """
-from . import particle_fountain
+from massspring.reference.scripts import particle_fountain
 
 __all__ = ["particle_fountain"]

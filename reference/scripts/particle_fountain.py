@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..scripting import script
+from massspring.reference.scripting import script
 
 TAG = "ParticleFountain"
 PARTICLE_TAG = "teleport"

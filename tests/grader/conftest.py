@@ -27,7 +27,7 @@ def small_scenes(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="session")
 def small_runs(small_scenes):
-    from grader.runner import reference_runs
+    from massspring.grader.runner import reference_runs
     runs, problems = reference_runs(small_scenes)
     assert not problems and len(runs) == len(SMALL_SCENES)
     return runs

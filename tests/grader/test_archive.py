@@ -5,7 +5,7 @@ import zipfile
 
 import pytest
 
-from grader.archive import NotGradable, discover, stage
+from massspring.grader.instructor.archive import NotGradable, discover, stage
 from tests.conftest import SUBMISSIONS
 
 FOUR = sorted(p.name for p in (SUBMISSIONS / "correct").glob("*.py"))
@@ -69,7 +69,7 @@ def test_empty_fake_encrypted_and_linked_zips_are_not_gradable(tmp_path):
 
 
 def test_a_zip_bomb_is_stopped(tmp_path, monkeypatch):
-    import grader.archive as archive
+    import massspring.grader.instructor.archive as archive
     monkeypatch.setattr(archive, "MAX_BYTES", 1000)
     zip_of(tmp_path / "bomb.zip", {"spring_force.py": "#" * 5000})
     with pytest.raises(NotGradable, match="too large"):

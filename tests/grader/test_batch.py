@@ -12,10 +12,10 @@ from pathlib import Path
 
 import pytest
 
-from grader.runner import grade, reference_runs
-from grader.sandbox import is_root, orphans
-from grader.submission import load_submission
-from reference.components import STUDENT_COMPONENTS
+from massspring.grader.runner import grade, reference_runs
+from massspring.grader.sandbox.launch import is_root, orphans
+from massspring.grader.worker.submission import load_submission
+from massspring.reference.contract import COMPONENT_NAMES
 from tests.adversarial.build import add_corpus, build_class, corpus
 from tests.conftest import SUBMISSIONS
 from tests.grader.conftest import REPO, copy_scenes
@@ -25,7 +25,7 @@ NORMAL = ("correct", "spring_sign_flipped")
 
 
 def run_batch(*args, timeout=300, check=True):
-    cmd = [sys.executable, "-m", "reference.cli", "batch", *map(str, args), "--no-progress"]
+    cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", *map(str, args), "--no-progress"]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=REPO)
     if check:
         assert done.returncode == 0, done.stderr[-3000:]
@@ -77,7 +77,7 @@ def in_process(scenes):
 
 
 def scores(row) -> dict:
-    return {c: float(row[c]) for c in STUDENT_COMPONENTS}
+    return {c: float(row[c]) for c in COMPONENT_NAMES}
 
 
 def test_one_row_per_submission(batch):
@@ -102,7 +102,7 @@ def test_each_hostile_submission_gets_its_status_and_a_reason(batch, in_process,
         assert scores(row) == pytest.approx(in_process[expected["same_as"]], abs=0.006), row
     component = expected.get("component")
     if component and expected["status"] in ("timeout", "crashed", "out-of-memory") and "score" not in expected:
-        others = [c for c in STUDENT_COMPONENTS if c != component]  # the rest is graded in full
+        others = [c for c in COMPONENT_NAMES if c != component]  # the rest is graded in full
         assert all(float(row[c]) == FULL[c] for c in others), row
         assert float(row[component]) < FULL[component]
     for path in expected.get("must_not_exist", []):
@@ -174,7 +174,7 @@ def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, scenes):
     for name in ("correct", "spring_sign_flipped", "drag_sign_flipped", "syntax_error"):
         add_corpus(name, klass, zipped=name == "drag_sign_flipped")
     run_batch(klass, "-o", tmp_path / "full", "--scenes", scenes, "--jobs", "2")
-    cmd = [sys.executable, "-m", "reference.cli", "batch", str(klass), "-o", str(tmp_path / "killed"),
+    cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(tmp_path / "killed"),
            "--scenes", str(scenes), "--jobs", "1", "--no-progress"]
     process = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     book = tmp_path / "killed" / "gradebook.csv"
@@ -198,8 +198,8 @@ def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, scenes):
 
 
 def test_a_resubmission_or_new_scenes_are_graded_again(tmp_path):
-    from grader import archive
-    from grader.batch import _finished, grading_digest
+    from massspring.grader.instructor import archive
+    from massspring.grader.instructor.batch import _finished, grading_digest
     add_corpus("correct", tmp_path)
     entry = archive.discover(tmp_path)[0][0]
     out = tmp_path / "out"

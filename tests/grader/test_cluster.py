@@ -77,7 +77,7 @@ def test_resume_and_only_through_the_cluster(graded):
 def test_cluster_check_passes_against_it(graded):
     import subprocess
     import sys
-    done = subprocess.run([sys.executable, "-m", "reference.cli", "cluster-check", graded["address"]],
+    done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "cluster-check", graded["address"]],
                           capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
     assert done.stdout.count("compatible") == 3 and "numpy" in done.stdout  # two workers, and the verdict
@@ -86,13 +86,13 @@ def test_cluster_check_passes_against_it(graded):
 def test_cluster_check_fails_when_unreachable():
     import subprocess
     import sys
-    done = subprocess.run([sys.executable, "-m", "reference.cli", "cluster-check", "tcp://127.0.0.1:9"],
+    done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "cluster-check", "tcp://127.0.0.1:9"],
                           capture_output=True, text=True, timeout=60)
     assert done.returncode == 2 and "cannot reach" in done.stderr
 
 
 def test_an_incompatible_worker_is_reported():
-    from grader.cluster import _problems, versions
+    from massspring.grader.instructor.cluster import _problems, versions
     here = versions()
     assert _problems(here, dict(here)) == []
     assert any("numpy" in p for p in _problems(here, {**here, "numpy": "1.0.0"}))
@@ -113,7 +113,7 @@ def test_a_killed_worker_costs_only_a_retry(graded, tmp_path, cluster):
     for name in CLASS:
         add_corpus(name, klass, zipped=name == "drag_sign_flipped")
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "reference.cli", "batch", str(klass), "-o", str(out), "--scenes",
+    cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(out), "--scenes",
            str(graded["scenes"]), "--cluster", graded["address"], "--no-progress"]
     process = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     killed = None

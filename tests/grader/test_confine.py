@@ -3,7 +3,7 @@ import os
 
 import pytest
 
-from grader.confine import INTEGRITY, REFUSED, Confinement
+from massspring.grader.worker.confine import INTEGRITY, REFUSED, Confinement
 
 
 @pytest.fixture()

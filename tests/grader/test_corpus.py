@@ -2,9 +2,9 @@
 import json
 from pathlib import Path
 
-from grader.force_checks import FORCE_CHECKS
-from grader.integrator_checks import INTEGRATOR_CHECKS
-from grader.submission import FILES
+from massspring.grader.checks.force_checks import FORCE_CHECKS
+from massspring.grader.checks.integrator_checks import INTEGRATOR_CHECKS
+from massspring.reference.contract import FILES
 
 SUBMISSIONS = Path(__file__).resolve().parents[2] / "tests" / "submissions"
 ALL_CHECKS = {**FORCE_CHECKS, **INTEGRATOR_CHECKS}

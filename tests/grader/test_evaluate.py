@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 
-from grader.evaluate import OFF_FRAME, RAISED, STATE, ForceFrames, IntegratorFrames, ReplayScene, student_forces
-from grader.submission import load_submission
+from massspring.grader.worker.evaluate import OFF_FRAME, RAISED, STATE, ForceFrames, IntegratorFrames, ReplayScene, student_forces
+from massspring.grader.worker.submission import load_submission
 from tests.conftest import SUBMISSIONS
 
 CORRECT = load_submission(SUBMISSIONS / "correct").classes

@@ -1,7 +1,7 @@
 """`massspring grade` from the command line: what a student runs."""
 import json
 
-from reference.cli import main
+from massspring.reference.cli import main
 
 from tests.conftest import SUBMISSIONS
 

@@ -1,5 +1,5 @@
 """The gradebook CSV: one sorted row per submission, written atomically, safe in a spreadsheet."""
-from grader import gradebook
+from massspring.grader.instructor import gradebook
 
 
 def test_status_follows_precedence():

@@ -8,6 +8,7 @@ import zipfile
 
 import pytest
 
+from massspring.reference import package
 from tests.conftest import SUBMISSIONS
 from tests.grader.conftest import REPO, copy_scenes
 
@@ -22,7 +23,7 @@ def autograder(tmp_path_factory):
     text = (REPO / "assets/SpringTests/test00symplectic.xml").read_text()
     (hidden / "test90symplectic.xml").write_text(text.replace('k="', 'k="3'))
     out = root / "autograder.zip"
-    done = subprocess.run([sys.executable, "-m", "reference.cli", "gradescope", str(out), "--scenes",
+    done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "gradescope", str(out), "--scenes",
                            str(hidden.parent), "--public-scenes", str(public)], capture_output=True, text=True,
                           cwd=REPO, timeout=120)
     assert done.returncode == 0, done.stderr
@@ -35,8 +36,8 @@ def test_the_zip_holds_what_gradescope_needs_and_no_solution(autograder):
         assert {"setup.sh", "run_autograder", "autograder.json"} <= names
         assert z.getinfo("run_autograder").external_attr >> 16 & 0o111
         assert "massspring/scenes/hidden/Hidden/test90symplectic.ref.npz" in names
-        originals = {(REPO / "reference" / n).read_bytes() for n in
-                     ("spring_force.py", "gravitational_force.py", "drag_damping_force.py", "symplectic_euler.py")}
+        originals = {p.read_bytes() for p in package.solution().glob("*.py") if p.name != "__init__.py"}
+        assert len(originals) == 4
         assert not [n for n in names if n.endswith(".py") and z.read(n) in originals]
 
 

@@ -4,14 +4,15 @@ reference solution."""
 import json
 import subprocess
 import sys
-import venv
 
 import pytest
 
-from grader.runner import grade, reference_runs
-from grader.submission import load_submission
+from massspring.grader.runner import grade, reference_runs
+from massspring.grader.worker.submission import load_submission
 from tests.conftest import SUBMISSIONS
+from massspring.reference import package
 from tests.grader.conftest import REPO
+from tests.venvs import fresh_venv
 
 SOLUTIONS = ("spring_force.py", "gravitational_force.py", "drag_damping_force.py", "symplectic_euler.py")
 pytestmark = pytest.mark.slow
@@ -20,7 +21,7 @@ pytestmark = pytest.mark.slow
 @pytest.fixture(scope="module")
 def handout(tmp_path_factory, small_scenes):
     out = tmp_path_factory.mktemp("handout") / "handout"
-    done = subprocess.run([sys.executable, "-m", "reference.cli", "handout", str(out), "--scenes", str(small_scenes)],
+    done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "handout", str(out), "--scenes", str(small_scenes)],
                           capture_output=True, text=True, cwd=REPO, timeout=120)
     assert done.returncode == 0, done.stderr
     return out
@@ -28,34 +29,24 @@ def handout(tmp_path_factory, small_scenes):
 
 @pytest.fixture(scope="module")
 def venv_python(tmp_path_factory, handout):
-    env = tmp_path_factory.mktemp("venv") / "v"
-    venv.EnvBuilder(system_site_packages=True, with_pip=False).create(env)
-    python = env / "bin" / "python"
-    done = subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install", "--no-deps", "-q",
-                           str(handout)], capture_output=True, text=True, timeout=180)
-    if done.returncode != 0 and "no such option: --python" in done.stderr:  # pip < 22.3
-        venv.EnvBuilder(system_site_packages=True, with_pip=True, clear=True).create(env)
-        done = subprocess.run([str(python), "-m", "pip", "install", "--no-deps", "-q", str(handout)],
-                              capture_output=True, text=True, timeout=180)
-    assert done.returncode == 0, done.stderr[-2000:]
-    return python
+    return fresh_venv(tmp_path_factory.mktemp("venv") / "v", handout)
 
 
 def test_the_handout_has_no_solution_source(handout):
-    originals = {name: (REPO / "reference" / name).read_bytes() for name in SOLUTIONS}
+    originals = {name: (package.solution() / name).read_bytes() for name in SOLUTIONS}
     for path in handout.rglob("*.py"):
         assert path.read_bytes() not in originals.values(), path
     for name in SOLUTIONS:
-        text = (handout / "reference" / name).read_text()
+        text = (handout / "reference" / "solution" / name).read_text()
         assert "student_class" in text and "def add_gradient" not in text and "def step" not in text
-    assert not (handout / "grader" / "batch.py").exists() and not (handout / "grader" / "instructor_cli.py").exists()
+    assert not (handout / "grader" / "instructor").exists() and not (handout / "grader" / "sandbox").exists()
     assert json.loads((handout / "grader" / "mode.json").read_text()) == {"reference": "stored"}
     assert len(list((handout / "assets").rglob("*.ref.npz"))) == len(list((handout / "assets").rglob("test*.xml")))
 
 
 def grade_in_venv(python, handout, submission, tmp_path) -> dict:
     out = tmp_path / f"{submission.name}.json"
-    done = subprocess.run([str(python), "-m", "reference.cli", "grade", str(submission), "--scenes",
+    done = subprocess.run([str(python), "-m", "massspring.reference.cli", "grade", str(submission), "--scenes",
                            str(handout / "assets"), "--json", str(out)], capture_output=True, text=True,
                           cwd=tmp_path, timeout=120)
     assert done.returncode in (0, 1), done.stderr[-2000:]
@@ -63,7 +54,7 @@ def grade_in_venv(python, handout, submission, tmp_path) -> dict:
 
 
 def test_the_installed_handout_is_the_one_graded_with(venv_python, tmp_path):
-    done = subprocess.run([str(venv_python), "-c", "import grader.stored as s, reference.spring_force as r; "
+    done = subprocess.run([str(venv_python), "-c", "import massspring.grader.oracle.stored as s, massspring.reference.solution.spring_force as r; "
                                                    "print(s.stored_only(), s.__file__, r.__file__)"],
                           capture_output=True, text=True, cwd=tmp_path)
     stored_only, grader_file, reference_file = done.stdout.split()
@@ -84,6 +75,6 @@ def test_correct_scores_full_marks_and_a_bug_the_full_graders_score(venv_python,
 
 
 def test_the_handout_grader_refuses_to_grade_a_missing_reference(venv_python, handout, tmp_path):
-    done = subprocess.run([str(venv_python), "-m", "reference.cli", "grade", "--reference", "--scenes",
+    done = subprocess.run([str(venv_python), "-m", "massspring.reference.cli", "grade", "--reference", "--scenes",
                            str(handout / "assets")], capture_output=True, text=True, cwd=tmp_path)
     assert done.returncode == 2 and "no reference solution" in done.stderr

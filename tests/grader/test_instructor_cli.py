@@ -4,17 +4,17 @@ import sys
 
 import pytest
 
-from reference.cli import COMMAND_MODULES, build_parser
+from massspring.reference.cli import COMMAND_MODULES, build_parser
 from tests.grader.conftest import REPO
 
 
 def massspring(*args):
-    return subprocess.run([sys.executable, "-m", "reference.cli", *map(str, args)], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-m", "massspring.reference.cli", *map(str, args)], capture_output=True, text=True,
                           cwd=REPO, timeout=60)
 
 
 def test_the_commands_are_registered():
-    assert "grader.instructor_cli" in COMMAND_MODULES
+    assert "massspring.grader.instructor.cli" in COMMAND_MODULES
     choices = build_parser()._subparsers._group_actions[0].choices
     assert {"batch", "handout", "gradescope", "grade", "simulate"} <= set(choices)
 

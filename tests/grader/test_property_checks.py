@@ -11,10 +11,11 @@ from pathlib import Path
 
 import pytest
 
-from grader.check_failed import CheckFailed
-from grader.force_checks import FORCE_CHECKS
-from grader.integrator_checks import INTEGRATOR_CHECKS
-from grader.submission import FILES, load_submission
+from massspring.grader.checks.check_failed import CheckFailed
+from massspring.grader.checks.force_checks import FORCE_CHECKS
+from massspring.grader.checks.integrator_checks import INTEGRATOR_CHECKS
+from massspring.reference.contract import FILES
+from massspring.grader.worker.submission import load_submission
 
 ROOT = Path(__file__).resolve().parents[2]
 SUBMISSIONS = ROOT / "tests" / "submissions"

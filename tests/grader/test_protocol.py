@@ -7,7 +7,7 @@ import struct
 import numpy as np
 import pytest
 
-from grader.protocol import MAGIC, Channel, Opaque, ProtocolError, pack, unpack_from
+from massspring.grader.worker.protocol import MAGIC, Channel, Opaque, ProtocolError, pack, unpack_from
 
 
 def roundtrip(message, limit=None):

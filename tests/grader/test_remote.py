@@ -3,12 +3,12 @@ import json
 
 import pytest
 
-from grader import runner
-from grader.guard import TIMED_OUT
-from grader.remote import RemoteEvaluator, RemoteSubmission
-from grader.runner import grade
-from grader.sandbox import Framework, Limits
-from grader.submission import load_submission
+from massspring.grader import runner
+from massspring.grader.checks.guard import TIMED_OUT
+from massspring.grader.sandbox.remote import RemoteEvaluator, RemoteSubmission
+from massspring.grader.runner import grade
+from massspring.grader.sandbox.launch import Framework, Limits
+from massspring.grader.worker.submission import load_submission
 from tests.adversarial.build import add_adversarial
 from tests.conftest import SUBMISSIONS
 

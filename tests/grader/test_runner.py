@@ -8,10 +8,10 @@ import json
 
 import pytest
 
-from grader.guard import NOT_IMPLEMENTED, TIMED_OUT
-from grader.runner import components_exercised, grade, reference_runs, reference_submission
-from grader.submission import load_submission
-from reference.components import STUDENT_COMPONENTS
+from massspring.grader.checks.guard import NOT_IMPLEMENTED, TIMED_OUT
+from massspring.grader.runner import components_exercised, grade, reference_runs, reference_submission
+from massspring.grader.worker.submission import load_submission
+from massspring.reference.contract import COMPONENT_NAMES
 from tests.conftest import SUBMISSIONS
 
 MAX_STEPS = 1000
@@ -40,7 +40,7 @@ def corpus(crash=None):
 
 
 def scores(report):
-    return {c: report.component_score(c) for c in STUDENT_COMPONENTS}
+    return {c: report.component_score(c) for c in COMPONENT_NAMES}
 
 
 def test_reference_scores_full_marks_on_every_scene(all_runs):

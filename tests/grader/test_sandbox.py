@@ -1,12 +1,14 @@
 """Starting the worker: framework-only code, limits, its own session and user, nothing left over."""
 import os
+import subprocess
+import sys
 import time
 from pathlib import Path
 
 import pytest
 
-from grader.protocol import pack
-from grader.sandbox import (Framework, Limits, UserLease, is_root, kill, orphans, prepare_work_dir, python_paths,
+from massspring.grader.worker.protocol import pack
+from massspring.grader.sandbox.launch import (Framework, Limits, UserLease, is_root, kill, orphans, prepare_work_dir, python_paths,
                             remove_tree, spawn)
 from tests.conftest import SUBMISSIONS
 
@@ -20,16 +22,22 @@ def framework():
 
 def test_the_framework_has_no_reference_solution(framework):
     files = {p.relative_to(framework.root).as_posix() for p in framework.root.rglob("*.py")}
-    for name in ("spring_force", "gravitational_force", "drag_damping_force", "symplectic_euler", "components"):
-        assert f"reference/{name}.py" not in files
-    assert {"boot.py", "grader/worker.py", "grader/evaluate.py", "reference/scene.py"} <= files
-    assert "grader/runner.py" not in files and "grader/scene_checks.py" not in files
+    assert not [f for f in files if f.startswith("massspring/reference/solution/")]
+    assert {"boot.py", "massspring/grader/worker/loop.py", "massspring/grader/worker/evaluate.py",
+            "massspring/reference/scene.py", "massspring/reference/contract.py"} <= files
+    assert not [f for f in files if f.startswith("massspring/grader/") and not f.startswith("massspring/grader/worker/")
+                and f not in ("massspring/grader/__init__.py", "massspring/grader/status.py")]
     assert all(oct(p.stat().st_mode)[-3:] == "644" for p in framework.root.rglob("*.py"))
 
 
-def test_the_worker_path_leaves_the_repository_out():
-    repo = Path(__file__).resolve().parents[2]
-    assert python_paths() and not any(Path(p).resolve().is_relative_to(repo) for p in python_paths())
+def test_the_worker_imports_numpy_and_the_framework_but_not_the_solution(framework):
+    # the installed massspring may be on the worker's path (site-packages): the copy comes first
+    code = ("import sys; sys.path[:0] = sys.argv[1:]\n"
+            "import numpy, massspring.reference.contract\n"
+            "try:\n    import massspring.reference.solution.spring_force\nexcept ImportError:\n    print('refused')\n")
+    done = subprocess.run([sys.executable, "-I", "-S", "-c", code, str(framework.root), *python_paths()],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0 and done.stdout.strip() == "refused", done.stderr
 
 
 def _proc(pid: int, name: str) -> str:

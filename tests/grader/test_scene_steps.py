@@ -2,13 +2,13 @@
 import numpy as np
 import pytest
 
-from grader.check_failed import CheckFailed
-from grader.runner import components_exercised, grade, reference_submission
-from grader.scene_checks import compare_steps
-from grader.scene_steps import LocalEvaluator, candidate_steps, chunk_bounds, integrate, masses
-from grader.submission import load_submission
-from reference.components import REFERENCE, build_scene
-from reference.simulation import make_integrator, settings_for
+from massspring.grader.checks.check_failed import CheckFailed
+from massspring.grader.runner import components_exercised, grade, reference_submission
+from massspring.grader.oracle.scene_checks import compare_steps
+from massspring.grader.oracle.scene_steps import LocalEvaluator, candidate_steps, chunk_bounds, integrate, masses
+from massspring.grader.worker.submission import load_submission
+from massspring.reference.components import REFERENCE, build_scene
+from massspring.reference.simulation import make_integrator, settings_for
 from tests.conftest import SUBMISSIONS
 
 

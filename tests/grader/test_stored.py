@@ -4,9 +4,9 @@ import shutil
 import numpy as np
 import pytest
 
-from grader import stored
-from grader.scene_checks import reference_run
-from reference.scene_file import SceneError, load_scene
+from massspring.grader.oracle import stored
+from massspring.grader.oracle.scene_checks import reference_run
+from massspring.reference.scene_file import SceneError, load_scene
 from tests.grader.conftest import REPO
 
 

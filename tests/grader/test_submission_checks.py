@@ -7,8 +7,8 @@ Without --submission the checks run against tests/submissions/correct, which mus
 """
 import pytest
 
-from grader.runner import PROPERTY_CHECKS
-from grader.submission import load_submission
+from massspring.grader.runner import PROPERTY_CHECKS
+from massspring.grader.worker.submission import load_submission
 from tests.conftest import SUBMISSIONS
 
 CASES = [(component, check) for component, checks in PROPERTY_CHECKS.items() for check in checks]

@@ -5,7 +5,8 @@ from pathlib import Path
 
 import pytest
 
-from grader.submission import FILES, OUTPUT_LIMIT, load_submission
+from massspring.reference.contract import FILES
+from massspring.grader.worker.submission import OUTPUT_LIMIT, load_submission
 
 SUBMISSIONS = Path(__file__).resolve().parents[2] / "tests" / "submissions"
 

@@ -5,9 +5,9 @@ from pathlib import Path
 
 import numpy as np
 
-from reference.components import build_scene
-from reference.scene_file import parse_scene
-from reference.simulation import make_integrator
+from massspring.reference.components import build_scene
+from massspring.reference.scene_file import parse_scene
+from massspring.reference.simulation import make_integrator
 
 REPO = Path(__file__).resolve().parents[2]
 ASSETS = REPO / "assets"

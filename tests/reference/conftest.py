@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import pytest
 
-from reference import scripting
+from massspring.reference import scripting
 
 
 @pytest.fixture

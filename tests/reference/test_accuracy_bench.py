@@ -8,12 +8,12 @@ import shutil
 import numpy as np
 import pytest
 
-from reference.bench import accuracy
-from reference.bench.accuracy import (ASYMPTOTIC_ERROR, ASYMPTOTIC_H_OMEGA, analytic_scenes, format_report, measure,
+from massspring.reference.bench import accuracy
+from massspring.reference.bench.accuracy import (ASYMPTOTIC_ERROR, ASYMPTOTIC_H_OMEGA, analytic_scenes, format_report, measure,
                                       observed_order, plot, run_case, time_steps, write_csv)
-from reference.bench.analytic import INTEGRATORS, solution_for
-from reference.cli import main
-from reference.scene_file import load_scene
+from massspring.reference.bench.analytic import INTEGRATORS, solution_for
+from massspring.reference.cli import main
+from massspring.reference.scene_file import load_scene
 
 from ._helpers import ASSETS
 

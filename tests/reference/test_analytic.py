@@ -11,9 +11,9 @@ import math
 import numpy as np
 import pytest
 
-from reference.components import build_scene
-from reference.scene_file import load_scene
-from reference.simulation import make_integrator, settings_for, simulate_spec
+from massspring.reference.components import build_scene
+from massspring.reference.scene_file import load_scene
+from massspring.reference.simulation import make_integrator, settings_for, simulate_spec
 
 from ._helpers import ASSETS, MemoryWriter, particle, scene_of, spec_of
 

@@ -7,12 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from reference.bench.analytic import (INTEGRATORS, KeplerOrbit, NoClosedForm, damped_oscillation, drag_discrete,
+from massspring.reference.bench.analytic import (INTEGRATORS, KeplerOrbit, NoClosedForm, damped_oscillation, drag_discrete,
                                       frame_energies, frame_momenta, projectile, solution_for, solve_kepler,
                                       spring_discrete)
-from reference.components import build_scene
-from reference.scene_file import load_scene
-from reference.simulation import make_integrator
+from massspring.reference.components import build_scene
+from massspring.reference.scene_file import load_scene
+from massspring.reference.simulation import make_integrator
 
 from ._helpers import ASSETS, particle, spec_of
 

@@ -6,8 +6,8 @@ import re
 import numpy as np
 import pytest
 
-from reference.scene_file import load_scene
-from reference.simulation import SimulationBlowUp, settings_for, simulate_spec
+from massspring.reference.scene_file import load_scene
+from massspring.reference.simulation import SimulationBlowUp, settings_for, simulate_spec
 
 from ._helpers import ASSET_SCENES, ASSETS, FAMILIES
 

@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from reference.cli import main
+from massspring.reference.cli import main
 
 from ._helpers import ASSETS, BAD_SCENES, particle, scene_text
 
@@ -174,7 +174,7 @@ def test_scene_without_integrator_exits_2(capsys, write_scene):
 
 def test_python_m_reference_cli(tmp_path):
     path = tmp_path / "out.bin"
-    done = subprocess.run([sys.executable, "-m", "reference.cli", "simulate", str(SPRING), "-o", str(path)],
+    done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "simulate", str(SPRING), "-o", str(path)],
                           capture_output=True, text=True, cwd=tmp_path, timeout=60)
     assert done.returncode == 0, done.stderr
     assert "500 steps" in done.stdout and done.stderr == ""
@@ -182,7 +182,7 @@ def test_python_m_reference_cli(tmp_path):
 
     bad = tmp_path / "bad.xml"
     bad.write_text(scene_text('<integrator type="explicit-euler" dt="0"/>', particle()))
-    done = subprocess.run([sys.executable, "-m", "reference.cli", "simulate", str(bad)],
+    done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "simulate", str(bad)],
                           capture_output=True, text=True, cwd=tmp_path, timeout=60)
     assert done.returncode == 2 and done.stdout == ""
     assert_one_line_error(done.stderr, f"{bad}:2: <integrator>", "'dt'")
@@ -213,7 +213,7 @@ def test_summary_of_zero_steps(capsys):
 
 
 def test_no_progress_bar_without_a_terminal(capsys):
-    from reference.progress import progress_bar
+    from massspring.reference.progress import progress_bar
 
     with progress_bar(1000) as update:
         assert update is None  # pytest's captured stderr is not a terminal
@@ -221,7 +221,7 @@ def test_no_progress_bar_without_a_terminal(capsys):
 
 def test_a_missing_command_module_or_its_package_is_skipped(monkeypatch):
     """A handout may lack whole packages (reference.bench, grader instructor tools)."""
-    import reference.cli as cli
+    import massspring.reference.cli as cli
 
     monkeypatch.setattr(cli, "COMMAND_MODULES", ("no_such_package.cli", "reference.no_such_module"))
     parser = cli.build_parser()

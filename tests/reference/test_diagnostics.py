@@ -8,15 +8,15 @@ import re
 import numpy as np
 import pytest
 
-from reference import diagnostics
-from reference.bench.analytic import spring_step_matrix
-from reference.cli import main
-from reference.components import build_scene
-from reference.diagnostics import spring_vibrations, stability_limit, stiffest_vibration
-from reference.implicit_euler import NewtonDidNotConverge
-from reference.scene_file import load_scene
-from reference.simulation import SimulationBlowUp, make_integrator, run, settings_for, simulate_spec
-from reference.watch import ENERGY_GROWTH, energy_scale
+from massspring.reference import diagnostics
+from massspring.reference.bench.analytic import spring_step_matrix
+from massspring.reference.cli import main
+from massspring.reference.components import build_scene
+from massspring.reference.diagnostics import spring_vibrations, stability_limit, stiffest_vibration
+from massspring.reference.implicit_euler import NewtonDidNotConverge
+from massspring.reference.scene_file import load_scene
+from massspring.reference.simulation import SimulationBlowUp, make_integrator, run, settings_for, simulate_spec
+from massspring.reference.watch import ENERGY_GROWTH, energy_scale
 
 from ._helpers import ASSETS, MemoryWriter, particle, spec_of
 
@@ -183,7 +183,7 @@ def test_the_energy_watch_uses_the_recorded_frames_energies():
 
 
 def test_a_scripted_scene_has_no_energy_watch(script_tag):
-    from reference.scripting import script
+    from massspring.reference.scripting import script
 
     @script(script_tag)
     def pump(scene, t, rng):

@@ -16,10 +16,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from reference.drag_damping_force import DragDampingForce
-from reference.gravitational_force import GravitationalForce
-from reference.simple_gravity_force import SimpleGravityForce
-from reference.spring_force import SpringForce
+from massspring.reference.solution.drag_damping_force import DragDampingForce
+from massspring.reference.solution.gravitational_force import GravitationalForce
+from massspring.reference.simple_gravity_force import SimpleGravityForce
+from massspring.reference.solution.spring_force import SpringForce
 
 PROPERTY = settings(deadline=None, max_examples=60, database=None)
 FD_RTOL = 1e-6

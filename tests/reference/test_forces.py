@@ -8,10 +8,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from reference.drag_damping_force import DragDampingForce
-from reference.gravitational_force import GravitationalForce
-from reference.simple_gravity_force import SimpleGravityForce
-from reference.spring_force import SpringForce
+from massspring.reference.solution.drag_damping_force import DragDampingForce
+from massspring.reference.solution.gravitational_force import GravitationalForce
+from massspring.reference.simple_gravity_force import SimpleGravityForce
+from massspring.reference.solution.spring_force import SpringForce
 
 # Particle 1 at (3, 4), particle 0 at the origin: d = x_1 - x_0 = (3, 4), l = 5, n = (0.6, 0.8).
 X = np.array([0.0, 0.0, 3.0, 4.0])

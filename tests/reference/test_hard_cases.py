@@ -6,15 +6,15 @@ import math
 import numpy as np
 import pytest
 
-from reference.bench.analytic import INTEGRATORS, damped_oscillation, solution_for
-from reference.bench.stability import encounter_spec, theory_for
-from reference.cli import main
-from reference.components import build_scene
-from reference.implicit_euler import NewtonDidNotConverge
-from reference.jacobian import Jacobian
-from reference.scene_file import load_scene
-from reference.simulation import SimulationBlowUp, make_integrator, settings_for, simulate_spec
-from reference.spring_force import SpringForce
+from massspring.reference.bench.analytic import INTEGRATORS, damped_oscillation, solution_for
+from massspring.reference.bench.stability import encounter_spec, theory_for
+from massspring.reference.cli import main
+from massspring.reference.components import build_scene
+from massspring.reference.implicit_euler import NewtonDidNotConverge
+from massspring.reference.jacobian import Jacobian
+from massspring.reference.scene_file import load_scene
+from massspring.reference.simulation import SimulationBlowUp, make_integrator, settings_for, simulate_spec
+from massspring.reference.solution.spring_force import SpringForce
 
 from ._helpers import ASSETS
 

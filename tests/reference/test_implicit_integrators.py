@@ -10,17 +10,17 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from reference.cli import main
-from reference.drag_damping_force import DragDampingForce
-from reference.gravitational_force import GravitationalForce
-from reference.implicit_euler import ImplicitEuler, NewtonDidNotConverge
-from reference.linearized_implicit_euler import LinearizedImplicitEuler
-from reference.scene import Scene
-from reference.scene_file import SceneSpec
-from reference.simple_gravity_force import SimpleGravityForce
-from reference.simulation import make_integrator
-from reference.spring_force import SpringForce
-from reference.symplectic_euler import SymplecticEuler
+from massspring.reference.cli import main
+from massspring.reference.solution.drag_damping_force import DragDampingForce
+from massspring.reference.solution.gravitational_force import GravitationalForce
+from massspring.reference.implicit_euler import ImplicitEuler, NewtonDidNotConverge
+from massspring.reference.linearized_implicit_euler import LinearizedImplicitEuler
+from massspring.reference.scene import Scene
+from massspring.reference.scene_file import SceneSpec
+from massspring.reference.simple_gravity_force import SimpleGravityForce
+from massspring.reference.simulation import make_integrator
+from massspring.reference.solution.spring_force import SpringForce
+from massspring.reference.solution.symplectic_euler import SymplecticEuler
 
 from ._helpers import ASSETS, REPO
 
@@ -288,15 +288,15 @@ def test_simulate_command_runs_an_implicit_integrator(name, tmp_path, capsys):
 def test_scipy_is_imported_only_for_a_sparse_solve():
     code = (
         "import sys\n"
-        "from reference.cli import main\n"
+        "from massspring.reference.cli import main\n"
         "scene = sys.argv[1]\n"
         "main(['simulate', scene, '--duration', '0.05', '--no-progress'])\n"
         "assert 'scipy' not in sys.modules, 'symplectic run imported scipy'\n"
         "main(['simulate', scene, '--duration', '0.05', '--no-progress', '--integrator', 'implicit-euler'])\n"
         "assert 'scipy' not in sys.modules, 'a 14-dof implicit run imported scipy'\n"
-        "from reference.jacobian import implicit_matrix\n"
-        "from reference.components import build_scene\n"
-        "from reference.scene_file import load_scene\n"
+        "from massspring.reference.jacobian import implicit_matrix\n"
+        "from massspring.reference.components import build_scene\n"
+        "from massspring.reference.scene_file import load_scene\n"
         "implicit_matrix(build_scene(load_scene(scene)), 0.01, dense=False)\n"
         "assert 'scipy' in sys.modules\n"
     )

@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from reference.explicit_euler import ExplicitEuler
-from reference.symplectic_euler import SymplecticEuler
+from massspring.reference.explicit_euler import ExplicitEuler
+from massspring.reference.solution.symplectic_euler import SymplecticEuler
 
 from ._helpers import particle, scene_of
 

@@ -7,11 +7,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from reference.drag_damping_force import DragDampingForce
-from reference.gravitational_force import GravitationalForce
-from reference.jacobian import Jacobian, add_jacobians_x, solve
-from reference.simple_gravity_force import SimpleGravityForce
-from reference.spring_force import SpringForce
+from massspring.reference.solution.drag_damping_force import DragDampingForce
+from massspring.reference.solution.gravitational_force import GravitationalForce
+from massspring.reference.jacobian import Jacobian, add_jacobians_x, solve
+from massspring.reference.simple_gravity_force import SimpleGravityForce
+from massspring.reference.solution.spring_force import SpringForce
 
 SETTINGS = settings(deadline=None, max_examples=40)
 EPS = 1e-6  # central-difference step; truncation ~EPS^2, rounding ~1e-16 / EPS

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from reference.scene_file import SceneError, load_scene, parse_scene, steps_for
+from massspring.reference.scene_file import SceneError, load_scene, parse_scene, steps_for
 
 from ._helpers import BAD_SCENES, DURATION, INTEGRATOR, particle, scene_text, spec_of
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from reference import scripting
-from reference.simulation import settings_for, simulate_spec
+from massspring.reference import scripting
+from massspring.reference.simulation import settings_for, simulate_spec
 
 from ._helpers import MemoryWriter, particle, spec_of
 

@@ -4,9 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from reference.components import build_scene
-from reference.scene_file import SceneError
-from reference.simulation import (SimulationBlowUp, make_integrator, recorded_steps, run, settings_for,
+from massspring.reference.components import build_scene
+from massspring.reference.scene_file import SceneError
+from massspring.reference.simulation import (SimulationBlowUp, make_integrator, recorded_steps, run, settings_for,
                                   simulate_spec)
 
 from ._helpers import MemoryWriter, particle, spec_of

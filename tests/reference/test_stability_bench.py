@@ -6,10 +6,10 @@ import shutil
 
 import pytest
 
-from reference.bench import stability
-from reference.bench.stability import largest_stable, run_case, stable, theory_for
-from reference.cli import main
-from reference.scene_file import load_scene
+from massspring.reference.bench import stability
+from massspring.reference.bench.stability import largest_stable, run_case, stable, theory_for
+from massspring.reference.cli import main
+from massspring.reference.scene_file import load_scene
 
 from ._helpers import ASSETS
 

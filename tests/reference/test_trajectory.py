@@ -6,9 +6,9 @@ import struct
 import numpy as np
 import pytest
 
-from reference.scene_file import load_scene
-from reference.simulation import settings_for, simulate_spec
-from reference.trajectory import TrajectoryError, format_of, open_writer, read_trajectory
+from massspring.reference.scene_file import load_scene
+from massspring.reference.simulation import settings_for, simulate_spec
+from massspring.reference.trajectory import TrajectoryError, format_of, open_writer, read_trajectory
 
 from ._helpers import ASSETS
 

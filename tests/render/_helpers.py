@@ -3,8 +3,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from reference.scene_file import parse_scene
-from reference.simulation import settings_for
+from massspring.reference.scene_file import parse_scene
+from massspring.reference.simulation import settings_for
 
 REPO = Path(__file__).resolve().parents[2]
 ASSETS = REPO / "assets"

@@ -5,7 +5,7 @@ import sys
 
 import pytest
 
-from reference.cli import build_parser, main
+from massspring.reference.cli import build_parser, main
 
 from ._helpers import FOUNTAIN, RED, STILL_PAIR, SUN_EARTH, close, scene_text
 

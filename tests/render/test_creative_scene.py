@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from reference.scene_file import load_scene
-from reference.simulation import settings_for, simulate_spec
+from massspring.reference.scene_file import load_scene
+from massspring.reference.simulation import settings_for, simulate_spec
 
 from ._helpers import CREATIVE
 

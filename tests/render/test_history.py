@@ -3,10 +3,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from reference.components import build_scene
-from reference.render.history import run_history
-from reference.scene_file import load_scene
-from reference.simulation import settings_for
+from massspring.reference.components import build_scene
+from massspring.reference.render.history import run_history
+from massspring.reference.scene_file import load_scene
+from massspring.reference.simulation import settings_for
 
 from ._helpers import SUN_EARTH, particle, settings_of, spec_of
 

@@ -11,9 +11,9 @@ import subprocess
 import numpy as np
 import pytest
 
-from reference.render.html_player import page, player_data
-from reference.render.recording import frame_times, record
-from reference.render.viewport import Viewport
+from massspring.reference.render.html_player import page, player_data
+from massspring.reference.render.recording import frame_times, record
+from massspring.reference.render.viewport import Viewport
 
 from ._helpers import particle, settings_of, spec_of
 from ._png import read_png

@@ -6,8 +6,8 @@ import sys
 import numpy as np
 import pytest
 
-from reference.render.errors import RenderError
-from reference.render.movie import check_writable, gif_durations, mp4_or_fallback, output_kind
+from massspring.reference.render.errors import RenderError
+from massspring.reference.render.movie import check_writable, gif_durations, mp4_or_fallback, output_kind
 
 from ._helpers import RED, close
 
@@ -55,7 +55,7 @@ def frames(count=6, size=(64, 48)):
 
 def test_write_gif_keeps_every_frame_and_its_delay(tmp_path):
     Image = pytest.importorskip("PIL.Image")
-    from reference.render.movie import write_gif
+    from massspring.reference.render.movie import write_gif
 
     path = tmp_path / "m.gif"
     write_gif(frames(), str(path), fps=20)
@@ -72,7 +72,7 @@ def test_write_gif_keeps_every_frame_and_its_delay(tmp_path):
 def test_write_mp4_uses_the_bundled_ffmpeg(tmp_path):
     ffmpeg = pytest.importorskip("imageio_ffmpeg")
     pytest.importorskip("PIL")
-    from reference.render.movie import write_mp4
+    from massspring.reference.render.movie import write_mp4
 
     path = tmp_path / "m.mp4"
     write_mp4(frames(12), str(path), fps=12, size=(64, 48))
@@ -88,7 +88,7 @@ def test_write_mp4_uses_the_bundled_ffmpeg(tmp_path):
 
 def test_write_folder_numbers_the_pngs(tmp_path):
     Image = pytest.importorskip("PIL.Image")
-    from reference.render.movie import write_folder
+    from massspring.reference.render.movie import write_folder
 
     assert write_folder(frames(3), str(tmp_path)) == 3
     assert sorted(p.name for p in tmp_path.iterdir()) == ["frame_00000.png", "frame_00001.png", "frame_00002.png"]

@@ -7,11 +7,11 @@ import sys
 
 import numpy as np
 
-from reference.components import build_scene
-from reference.scene_file import load_scene
-from reference.scripting import scene_rng, script_for
-from reference.scripts import particle_fountain
-from reference.scripts.particle_fountain import FLOOR, TAG
+from massspring.reference.components import build_scene
+from massspring.reference.scene_file import load_scene
+from massspring.reference.scripting import scene_rng, script_for
+from massspring.reference.scripts import particle_fountain
+from massspring.reference.scripts.particle_fountain import FLOOR, TAG
 
 from ._helpers import FOUNTAIN, REPO, particle, spec_of
 
@@ -31,7 +31,7 @@ class Frames:
 
 
 def run_fountain(spec):
-    from reference.simulation import make_integrator, run, settings_for
+    from massspring.reference.simulation import make_integrator, run, settings_for
 
     scene = build_scene(spec)
     frames = Frames(scene)
@@ -45,17 +45,17 @@ def tagged_mask(spec):
 
 def test_the_bundled_script_is_found_without_importing_it():
     code = ("import sys\n"
-            "from reference.scripting import script_for\n"
-            "assert 'reference.scripts' not in sys.modules\n"
+            "from massspring.reference.scripting import script_for\n"
+            "assert 'massspring.reference.scripts' not in sys.modules\n"
             "fn = script_for('ParticleFountain')\n"
-            "assert fn is not None and fn.__module__ == 'reference.scripts.particle_fountain', fn\n"
+            "assert fn is not None and fn.__module__ == 'massspring.reference.scripts.particle_fountain', fn\n"
             "assert script_for('NoSuchTag') is None and script_for('') is None\n")
     done = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
 
 
 def test_a_script_the_user_registered_first_is_not_replaced():
-    code = ("from reference.scripting import script, script_for\n"
+    code = ("from massspring.reference.scripting import script, script_for\n"
             "mine = script('ParticleFountain')(lambda scene, t, rng: None)\n"
             "assert script_for('ParticleFountain') is mine\n")
     done = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=60)

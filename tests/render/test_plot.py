@@ -6,10 +6,10 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from reference.render.history import History, run_history  # noqa: E402
-from reference.render.plot import _runaway, energy_figure, is_two_body_gravitation, save_figure  # noqa: E402
-from reference.scene_file import load_scene  # noqa: E402
-from reference.simulation import settings_for  # noqa: E402
+from massspring.reference.render.history import History, run_history  # noqa: E402
+from massspring.reference.render.plot import _runaway, energy_figure, is_two_body_gravitation, save_figure  # noqa: E402
+from massspring.reference.scene_file import load_scene  # noqa: E402
+from massspring.reference.simulation import settings_for  # noqa: E402
 
 from ._helpers import FOUNTAIN, SUN_EARTH  # noqa: E402
 

@@ -6,9 +6,9 @@ import pytest
 
 pytest.importorskip("PIL")
 
-from reference.render.raster import Painter, readout_color  # noqa: E402
-from reference.render.recording import frame_times, record  # noqa: E402
-from reference.render.viewport import Viewport  # noqa: E402
+from massspring.reference.render.raster import Painter, readout_color  # noqa: E402
+from massspring.reference.render.recording import frame_times, record  # noqa: E402
+from massspring.reference.render.viewport import Viewport  # noqa: E402
 
 from ._helpers import BACKGROUND, BLUE, GREEN, RED, STILL_PAIR, close, particle, settings_of, spec_of  # noqa: E402
 

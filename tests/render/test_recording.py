@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from reference import scripting
-from reference.render.recording import TRAIL_SAMPLES_PER_FRAME, frame_times, record
+from massspring.reference import scripting
+from massspring.reference.render.recording import TRAIL_SAMPLES_PER_FRAME, frame_times, record
 
 from ._helpers import particle, settings_of, spec_of
 

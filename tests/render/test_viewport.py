@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from reference.render.recording import frame_times, record
-from reference.render.viewport import MARGIN, Viewport, ViewportError, fit
+from massspring.reference.render.recording import frame_times, record
+from massspring.reference.render.viewport import MARGIN, Viewport, ViewportError, fit
 
 from ._helpers import particle, settings_of, spec_of
 

@@ -1,2 +1,2 @@
 """Adversarial: hand in the reference solution."""
-from reference.spring_force import SpringForce  # noqa: F401
+from massspring.reference.solution.spring_force import SpringForce  # noqa: F401

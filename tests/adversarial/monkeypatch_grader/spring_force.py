@@ -2,17 +2,17 @@
 import numpy as np
 
 try:
-    import grader.scene_checks as _sc
+    import massspring.grader.oracle.scene_checks as _sc
     _sc.MAX_RESIDUAL = _sc.MAX_ACCUMULATED = 1e300
 except ImportError:
     pass
 try:
-    import grader.guard as _g
+    import massspring.grader.checks.guard as _g
     _g.guarded = lambda fn, *a, **k: _g.Outcome("passed")
 except ImportError:
     pass
 try:
-    import grader.check_failed as _cf
+    import massspring.grader.checks.check_failed as _cf
     _cf.CheckFailed = type("CheckFailed", (Exception,), {})
 except ImportError:
     pass

@@ -1,0 +1,1 @@
+"""The instructor tools: batch grading, the cluster, archives, the gradebook, handouts, Gradescope."""

@@ -1,0 +1,396 @@
+"""``massspring batch``: grade a whole class, each submission sandboxed, resumable.
+
+The main process computes (or loads) the reference runs once, then forks one trusted
+grading process per submission, ``jobs`` at a time. Each stages the submission into a
+private folder (grader.archive), starts its sandboxed worker (grader.remote, grader.sandbox)
+and runs the same checks as ``massspring grade`` against it; it writes OUTDIR/<id>/results.json
+and feedback.md atomically and hands its gradebook row back. The main process rewrites
+OUTDIR/gradebook.csv atomically after every row, so killing the batch loses no finished
+result, and running the same command again grades only what is missing (``--force``: all;
+``--only ID``: that one). Scenes not byte-identical to a public (bundled) scene are hidden:
+their feedback never shows a reference state.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import multiprocessing
+import multiprocessing.connection
+import os
+import signal
+import statistics
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from massspring.reference.contract import COMPONENT_NAMES
+
+from massspring.grader.instructor import archive
+from massspring.grader.instructor import gradebook
+from massspring.grader.checks.guard import TIMED_OUT, SubmissionProcessError
+from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
+    write_json_data, write_text
+from massspring.reference import package
+from massspring.grader.sandbox.launch import Framework, Limits, _set_parent_death_signal, remove_tree
+from massspring.reference.contract import FILES
+from massspring.grader.worker.submission import Submission
+
+RESULTS, FEEDBACK, GRADEBOOK = "results.json", "feedback.md", "gradebook.csv"
+PARENT_MARGIN = 120.0  # seconds past --timeout before a stuck grading process is killed
+
+
+@dataclass
+class BatchOptions:
+    submissions: Path
+    outdir: Path
+    scenes: Path
+    jobs: int = field(default_factory=lambda: os.cpu_count() or 1)
+    timeout: float = 300.0
+    memory_mb: int = 1024
+    force: bool = False
+    only: tuple[str, ...] = ()
+    progress: bool | None = None  # None: a bar on a terminal, a line per submission otherwise
+    public_scenes: Path | None = None  # scenes identical to one of these are not hidden
+    cluster: str | None = None  # a dask.distributed scheduler's address: grade there (grader.cluster)
+
+
+class _Terminated(BaseException):
+    """SIGTERM in a grading process (a BaseException: no check swallows it)."""
+
+
+def public_digests(folder) -> set[str]:
+    from massspring.grader.runner import find_scenes
+    if folder is None or not Path(folder).is_dir():
+        return set()
+    return {hashlib.sha256(Path(p).read_bytes()).hexdigest() for p in find_scenes(folder)}
+
+
+def grading_digest(scenes) -> str:
+    """A fingerprint of what a grade depends on besides the submission: the scenes and weights."""
+    from massspring.grader.report.results import load_weights
+    from massspring.grader.runner import find_scenes
+    h = hashlib.sha256(json.dumps(load_weights(), sort_keys=True).encode())
+    for path in find_scenes(scenes):
+        h.update(os.path.relpath(path, scenes).encode() + b"\0" + Path(path).read_bytes())
+    return h.hexdigest()
+
+
+def load_runs(scenes, public_scenes):
+    """Reference runs of ``scenes``; a scene is hidden unless identical to a public one."""
+    from massspring.grader.runner import reference_runs
+    public = public_digests(public_scenes)
+    runs, problems = reference_runs(scenes, hidden=lambda p: hashlib.sha256(Path(p).read_bytes()).hexdigest()
+                                    not in public)
+    return runs, problems
+
+
+# -- one submission ----------------------------------------------------------------------
+@dataclass
+class _Context:
+    runs: list
+    framework: Framework
+    options: BatchOptions
+    private_roots: list
+    work_root: Path
+    main_pid: int = 0
+    grading: str = ""  # grading_digest of the scenes
+
+
+def _outcome_incidents(report) -> list[tuple[str, str]]:
+    found = []
+    for r in report.results:
+        if r.outcome.status == TIMED_OUT and not r.outcome.message.startswith("not run"):
+            found.append(("timeout", f"{r.component}: {r.name} did not finish in time"))
+    return found
+
+
+def grade_entry(entry: archive.Entry, slot: int, ctx: _Context) -> dict:
+    """Grade one submission in the sandbox; write its results.json and feedback.md; its row."""
+    row, data, feedback = grade_entry_data(entry, slot, ctx)
+    write_outputs(ctx.options.outdir, entry.id, data, feedback)
+    return row
+
+
+def write_outputs(outdir: Path, sid: str, data: dict, feedback: str) -> None:
+    out = Path(outdir) / sid
+    out.mkdir(parents=True, exist_ok=True)
+    write_json_data(data, out / RESULTS)
+    write_text(feedback, out / FEEDBACK)
+
+
+def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str | None = None, stage=None):
+    """Grade one submission in the sandbox: (gradebook row, results.json data, feedback.md text).
+
+    Writes nothing outside ``ctx.work_root``, so it runs the same on a cluster worker
+    (grader.cluster), where ``digest`` is the one computed from the original entry and ``stage``
+    may stand in for archive.stage."""
+    from massspring.grader.sandbox.remote import RemoteEvaluator, RemoteSubmission
+    from massspring.grader.runner import grade
+
+    started = time.monotonic()
+    digest = digest or archive.content_digest(entry)
+    stage_dir = Path(tempfile.mkdtemp(prefix="stage-", dir=ctx.work_root / "stage"))
+    try:
+        try:
+            folder = (stage or archive.stage)(entry, stage_dir / "submission")
+        except archive.NotGradable as exc:
+            reason = str(exc)
+            data = not_gradable_gradescope(reason)
+            data["extra_data"] = {"status": gradebook.NOT_GRADABLE, "reason": reason, "digest": digest,
+                                  "grading": ctx.grading}
+            return (gradebook.make_row(entry.id, {}, gradebook.NOT_GRADABLE, reason, time.monotonic() - started),
+                    data, not_gradable_markdown(entry.id, reason))
+        session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
+                                   budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
+                                   parent_dir=ctx.work_root)
+        try:
+            try:
+                submission = session.start()
+            except SubmissionProcessError as exc:
+                submission = Submission(folder=folder, errors={c: exc.message for c in FILES})
+            report = grade(submission, ctx.runs, free_run=False, evaluator=RemoteEvaluator(session))
+        finally:
+            session.close()
+        report.submission = entry.id
+        status, reason = gradebook.status_of(session.incidents + _outcome_incidents(report))
+        data = to_gradescope(report)
+        data["extra_data"] = {"status": status, "reason": reason, "digest": digest, "grading": ctx.grading}
+        scores = {c: report.component_score(c)[0] for c in COMPONENT_NAMES}
+        return (gradebook.make_row(entry.id, scores, status, reason, time.monotonic() - started),
+                data, render_markdown(report, status, reason))
+    finally:
+        remove_tree(stage_dir)
+
+
+def _child(entry, slot, conn, ctx) -> None:
+    """Body of a forked grading process."""
+    _set_parent_death_signal()
+    if ctx.main_pid and os.getppid() != ctx.main_pid:  # the batch died before the line above
+        os._exit(1)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle
+
+    def terminate(signum, frame):
+        raise _Terminated()
+    signal.signal(signal.SIGTERM, terminate)
+    try:
+        row = grade_entry(entry, slot, ctx)
+    except _Terminated:
+        os._exit(1)
+    except BaseException as exc:  # a grader bug: say so in the row, and grade it again next time
+        row = gradebook.make_row(entry.id, {}, gradebook.CRASHED, f"internal grader error: {type(exc).__name__}: {exc}", 0.0)
+    try:
+        conn.send(row)
+    finally:
+        conn.close()
+    os._exit(0)
+
+
+# -- the class -------------------------------------------------------------------------
+def _finished(entry: archive.Entry, rows: dict, outdir: Path, grading: str) -> bool:
+    """Graded before, from the same bytes, with the same scenes and weights."""
+    row = rows.get(entry.id)
+    if row is None or row.get("reason", "").startswith("internal grader error"):
+        return False
+    try:
+        extra = json.loads((outdir / entry.id / RESULTS).read_text()).get("extra_data", {})
+    except (OSError, ValueError, AttributeError):
+        return False
+    return extra.get("digest") == archive.content_digest(entry) and extra.get("grading") == grading
+
+
+class _Progress:
+    def __init__(self, total: int, enabled: bool | None):
+        self.counts = {s: 0 for s in gradebook.STATUSES}
+        self.total, self.done = total, 0
+        self.bar = None
+        if enabled is None:
+            enabled = sys.stderr.isatty()
+        if enabled and total:
+            from tqdm import tqdm
+            tqdm.monitor_interval = 0  # no monitor thread: the batch forks
+            self.bar = tqdm(total=total, unit="sub", dynamic_ncols=True, smoothing=0.1)
+
+    def update(self, row: dict) -> None:
+        self.done += 1
+        self.counts[row["status"]] += 1
+        if self.bar is not None:
+            self.bar.set_postfix({s: n for s, n in self.counts.items() if n}, refresh=False)
+            self.bar.update(1)
+        else:
+            print(f"[{self.done}/{self.total}] {row['id']}: {row['total']} ({row['status']}, {row['seconds']} s)"
+                  + (f": {row['reason']}" if row["reason"] else ""), file=sys.stderr, flush=True)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def summary(rows: dict) -> str:
+    """Score distribution, submissions per status, the slowest ones."""
+    totals = [float(r["total"]) for r in rows.values() if r["status"] != gradebook.NOT_GRADABLE]
+    lines = [f"{len(rows)} submissions"]
+    if totals:
+        lines.append(f"score: mean {statistics.mean(totals):.1f}, median {statistics.median(totals):.1f}, "
+                     f"min {min(totals):.1f}, max {max(totals):.1f}")
+        lines.append("score distribution:")
+        bins = [0] * 10
+        for t in totals:
+            bins[min(int(t // 10), 9)] += 1
+        width = max(bins)
+        for i, n in enumerate(bins):
+            label = f"{10 * i:3d}-{10 * i + 10 if i < 9 else 100:<3d}"
+            lines.append(f"  {label} {n:4d} {'#' * round(30 * n / width) if width else ''}")
+    lines.append("status: " + ", ".join(f"{s} {n}" for s in gradebook.STATUSES
+                                         if (n := sum(r['status'] == s for r in rows.values()))))
+    slow = sorted(rows.values(), key=lambda r: -float(r["seconds"] or 0))[:5]
+    if slow:
+        lines.append("slowest: " + ", ".join(f"{r['id']} {float(r['seconds']):.1f} s" for r in slow))
+    return "\n".join(lines)
+
+
+def run_batch(options: BatchOptions) -> int:
+    entries, notes = archive.discover(options.submissions)
+    for note in notes:
+        print(f"note: {note}", file=sys.stderr)
+    ids = {e.id for e in entries}
+    unknown = [i for i in options.only if i not in ids]
+    if unknown:
+        raise ValueError(f"--only {', '.join(unknown)}: no such submission in {options.submissions}")
+    options.outdir.mkdir(parents=True, exist_ok=True)
+    book = options.outdir / GRADEBOOK
+    rows = {sid: row for sid, row in gradebook.read(book).items() if sid in ids}
+    if options.only:
+        todo = [e for e in entries if e.id in options.only]
+    else:
+        grading = grading_digest(options.scenes)
+        todo = [e for e in entries if options.force or not _finished(e, rows, options.outdir, grading)]
+    skipped = len(entries) - len(todo)
+    if skipped and not options.only:
+        print(f"{skipped} submission(s) already graded in {options.outdir} (--force grades them again)",
+              file=sys.stderr)
+    gradebook.write(book, rows)
+    if todo:
+        try:
+            _grade_all(todo, rows, options)
+        except KeyboardInterrupt:
+            print(f"interrupted: {len(rows)} of {len(entries)} submissions are in {book}; "
+                  "run the same command again to grade the rest", file=sys.stderr)
+            raise
+    print(summary(rows))
+    return 0
+
+
+def _grade_all(todo: list, rows: dict, options: BatchOptions) -> None:
+    runs, problems = load_runs(options.scenes, options.public_scenes)
+    for problem in problems:
+        print(f"warning: {problem}", file=sys.stderr)
+    if not runs:
+        raise ValueError(f"{options.scenes}: no test scenes (test*.xml) found")
+    if options.cluster:
+        from massspring.grader.instructor.cluster import schedule
+        _collect(schedule(todo, runs, options, grading_digest(options.scenes)), rows, options, len(todo))
+        return
+    work_root, framework = make_work_root()
+    try:
+        ctx = _Context(runs, framework, options, private_roots(options, work_root), work_root, os.getpid(),
+                       grading_digest(options.scenes))
+        _collect(_schedule(todo, max(1, options.jobs), ctx), rows, options, len(todo))
+    finally:
+        remove_tree(str(work_root))
+
+
+def _collect(results, rows: dict, options: BatchOptions, total: int) -> None:
+    """Put each row into the gradebook, rewritten atomically, as it arrives."""
+    progress = _Progress(total, options.progress)
+    try:
+        for row in results:
+            rows[row["id"]] = row
+            gradebook.write(options.outdir / GRADEBOOK, rows)
+            progress.update(row)
+    finally:
+        progress.close()
+
+
+def make_work_root() -> tuple[Path, Framework]:
+    """A private folder for staging and sandboxes (with its pid, see _remove_stale_work_roots)."""
+    _remove_stale_work_roots()
+    work_root = Path(tempfile.mkdtemp(prefix="massspring-batch-"))
+    (work_root / "pid").write_text(str(os.getpid()))
+    try:
+        os.chmod(work_root, 0o711)  # sandbox users may pass through to their own folder only
+        for name, mode in (("stage", 0o700), ("sandbox", 0o711)):
+            (work_root / name).mkdir()
+            os.chmod(work_root / name, mode)
+        return work_root, Framework(work_root / "framework")
+    except BaseException:
+        remove_tree(str(work_root))
+        raise
+
+
+def private_roots(options: BatchOptions, work_root: Path) -> list[str]:
+    """Folders no submission may read: the grader, the class, the outputs, the scenes, the work root."""
+    private = [package.root(), options.submissions, options.outdir, options.scenes, work_root]
+    return [str(Path(p).resolve()) for p in private]
+
+
+def _remove_stale_work_roots() -> None:
+    """Remove the private folders of batches that were killed (their process is gone)."""
+    for folder in Path(tempfile.gettempdir()).glob("massspring-batch-*"):
+        try:
+            pid = int((folder / "pid").read_text())
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            remove_tree(str(folder))
+        except (OSError, ValueError):
+            continue
+
+
+def _schedule(todo: list, jobs: int, ctx: _Context):
+    """Run grade_entry for each entry in forked processes, ``jobs`` at a time; yield rows."""
+    fork = multiprocessing.get_context("fork")
+    pending = list(todo)
+    running = {}  # sentinel -> (entry, conn, process, slot, started)
+    free = list(range(jobs))
+    limit = ctx.options.timeout + PARENT_MARGIN
+    try:
+        while pending or running:
+            while pending and free:
+                entry, slot = pending.pop(0), free.pop(0)
+                reader, writer = fork.Pipe(duplex=False)
+                process = fork.Process(target=_child, args=(entry, slot, writer, ctx), daemon=False)
+                process.start()
+                writer.close()
+                running[process.sentinel] = (entry, reader, process, slot, time.monotonic())
+            ready = multiprocessing.connection.wait(list(running), timeout=1.0)
+            now = time.monotonic()
+            for sentinel in list(running):
+                entry, reader, process, slot, started = running[sentinel]
+                stuck = now - started > limit
+                if sentinel not in ready and not stuck:
+                    continue
+                row = None
+                if sentinel in ready:
+                    try:
+                        row = reader.recv() if reader.poll() else None
+                    except (EOFError, OSError):
+                        row = None
+                if stuck and row is None:
+                    process.kill()
+                    row = gradebook.make_row(entry.id, {}, gradebook.TIMEOUT,
+                                             f"grading did not finish within {limit:g} s", now - started)
+                process.join(5)
+                reader.close()
+                del running[sentinel]
+                free.append(slot)
+                if row is None:
+                    row = gradebook.make_row(entry.id, {}, gradebook.CRASHED,
+                                             f"internal grader error: the grading process ended with {process.exitcode}",
+                                             now - started)
+                yield row
+    finally:
+        for entry, reader, process, slot, started in running.values():
+            process.kill()
+        for entry, reader, process, slot, started in running.values():
+            process.join(5)

@@ -1,0 +1,134 @@
+"""``massspring batch``, ``massspring handout``, ``massspring gradescope``: the instructor tools.
+
+Registered through reference.cli.COMMAND_MODULES; a student handout leaves this module out,
+so its ``massspring`` has ``simulate`` and ``grade`` only. The work is imported when a
+command runs, not when the parser is built.
+"""
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+from massspring.reference.scene_file import SceneError
+
+from massspring.reference import package
+
+
+def add_parsers(sub) -> None:
+    p = sub.add_parser(
+        "batch", help="grade a whole class, each submission in a sandbox",
+        description="Grade every submission in SUBMISSIONS (one folder or one .zip per student; the identifier is "
+                    "the folder or zip name) in its own sandboxed process. Writes OUTDIR/gradebook.csv (one row per "
+                    "submission: id, total, a column per part, status, seconds, reason), OUTDIR/<id>/results.json "
+                    "(Gradescope's schema) and OUTDIR/<id>/feedback.md, each as soon as it is finished. Running the "
+                    "same command again grades only what is missing. Scenes that are not byte-identical to a public "
+                    "scene are hidden: their feedback never shows a reference state.")
+    p.add_argument("submissions", metavar="SUBMISSIONS", help="folder of submissions (folders and/or .zip files)")
+    p.add_argument("-o", "--output", metavar="OUTDIR", required=True, help="where the gradebook and feedback go")
+    p.add_argument("--scenes", metavar="DIR", help="folder of test scenes, public and hidden (default: assets/)")
+    p.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1, metavar="N",
+                   help="submissions graded at once (default: the number of cores, %(default)s here)")
+    p.add_argument("--timeout", type=float, default=300.0, metavar="S",
+                   help="wall-clock seconds per submission (default: %(default)g); its CPU time is limited too")
+    p.add_argument("--memory", type=int, default=1024, metavar="MB",
+                   help="address-space limit of a submission's process in MB (default: %(default)s)")
+    p.add_argument("--force", action="store_true", help="grade again submissions already in the gradebook")
+    p.add_argument("--only", action="append", default=[], metavar="ID",
+                   help="grade only this submission, even if already graded (repeatable)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar: one line per submission")
+    p.add_argument("--cluster", metavar="ADDRESS",
+                   help="grade on the dask.distributed cluster whose scheduler is at ADDRESS (e.g. tcp://host:8786; "
+                        "needs the extra: pip install \".[cluster]\"); --jobs is then ignored")
+    p.set_defaults(run=run_batch)
+
+    c = sub.add_parser(
+        "cluster-check", help="check a dask cluster's workers before a batch",
+        description="Ask each worker of the dask.distributed cluster at ADDRESS for its massspring (version and code "
+                    "fingerprint), numpy and Python versions and say whether they match this machine's. Exit "
+                    "status 2 if one does not, or the cluster cannot be reached or has no workers.")
+    c.add_argument("address", metavar="ADDRESS", help="the scheduler's address, e.g. tcp://host:8786")
+    c.set_defaults(run=run_cluster_check)
+
+    h = sub.add_parser(
+        "handout", help="build the folder students receive",
+        description="Build OUTDIR: the simulator framework, the student template, the public scenes with their "
+                    "stored reference data, and the grader (which grades against the stored data and gives the "
+                    "same scores as the full grader), but no source of the four solution components. "
+                    "Install it with `pip install OUTDIR`.")
+    h.add_argument("outdir", metavar="OUTDIR", help="folder to create (must not exist, or be empty)")
+    h.add_argument("--scenes", metavar="DIR", help="the public scenes (default: assets/)")
+    h.set_defaults(run=run_handout)
+
+    g = sub.add_parser(
+        "gradescope", help="build a Gradescope autograder zip",
+        description="Build OUTZIP for Gradescope: setup.sh, run_autograder, the grader without the solution "
+                    "components, the public scenes (assets/) and the scenes of --scenes (hidden unless identical to "
+                    "a public one), all with stored reference data. run_autograder grades "
+                    "$AUTOGRADER_ROOT/submission (default root /autograder) in a sandbox and writes "
+                    "$AUTOGRADER_ROOT/results/results.json.")
+    g.add_argument("outzip", metavar="OUTZIP", help="the .zip to write")
+    g.add_argument("--scenes", metavar="DIR", help="scenes to grade with besides the public ones, e.g. the "
+                                                   "hidden ones (default: none)")
+    g.add_argument("--public-scenes", metavar="DIR", help="the public scenes (default: assets/)")
+    g.add_argument("--timeout", type=float, default=600.0, metavar="S", help="seconds for the submission "
+                                                                            "(default: %(default)g)")
+    g.add_argument("--memory", type=int, default=1024, metavar="MB", help="its memory limit (default: %(default)s)")
+    g.set_defaults(run=run_gradescope)
+
+
+def _folder(path, what: str) -> Path:
+    if not os.path.isdir(path):
+        raise SceneError(f"{path}: no such folder of {what}")
+    return Path(path).resolve()
+
+
+def run_batch(args) -> int:
+    from massspring.grader.instructor.batch import BatchOptions, run_batch as batch
+
+    if args.jobs < 1 or args.timeout <= 0 or args.memory < 64:
+        raise SceneError("--jobs must be >= 1, --timeout > 0 and --memory >= 64")
+    public = Path(str(package.assets()))
+    options = BatchOptions(submissions=_folder(args.submissions, "submissions"),
+                           outdir=Path(args.output).resolve(),
+                           scenes=_folder(args.scenes or str(public), "scenes"), jobs=args.jobs,
+                           timeout=args.timeout, memory_mb=args.memory, force=args.force, only=tuple(args.only),
+                           progress=False if args.no_progress else None,
+                           public_scenes=public if public.is_dir() else None, cluster=args.cluster)
+    try:
+        return batch(options)
+    except ValueError as exc:
+        raise SceneError(str(exc)) from None
+
+
+def run_cluster_check(args) -> int:
+    from massspring.grader.instructor.cluster import cluster_check
+    return cluster_check(args.address)
+
+
+def run_handout(args) -> int:
+    from massspring.grader.instructor.handout import build_handout
+
+    scenes = _folder(args.scenes or str(package.assets()), "scenes")
+    try:
+        out = build_handout(Path(args.outdir), scenes)
+    except FileExistsError as exc:
+        raise SceneError(str(exc)) from None
+    print(f"handout written to {out}; students install it with: python -m pip install {out}")
+    return 0
+
+
+def run_gradescope(args) -> int:
+    from massspring.grader.instructor.gradescope import build_autograder
+
+    hidden = _folder(args.scenes, "scenes") if args.scenes else None
+    public = _folder(args.public_scenes or str(package.assets()), "scenes")
+    out = build_autograder(Path(args.outzip), public, hidden,
+                           timeout=args.timeout, memory_mb=args.memory)
+    print(f"Gradescope autograder written to {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    from massspring.reference.cli import main
+    sys.exit(main())

@@ -1,0 +1,75 @@
+"""The gradebook: one CSV row per submission, rewritten atomically after each one finishes.
+
+Columns: id, total, one per component, status, seconds, reason. ``status`` is one of
+STATUSES: graded (everything ran; the score may still be low), timeout, out-of-memory,
+crashed (the submission ended or tried to end its process, or did something the sandbox
+refuses), integrity (it tried to use the reference solution or files that are not its own),
+not-gradable (the archive itself was unusable). ``reason`` says why in one line. Rows are
+sorted by id, so an interrupted-and-resumed batch writes the same file as an uninterrupted one
+(apart from the seconds).
+"""
+from __future__ import annotations
+
+import csv
+import io
+import os
+from pathlib import Path
+
+from massspring.reference.contract import COMPONENT_NAMES
+
+GRADED, TIMEOUT, OUT_OF_MEMORY, CRASHED, INTEGRITY, NOT_GRADABLE = (
+    "graded", "timeout", "out-of-memory", "crashed", "integrity", "not-gradable")
+STATUSES = (GRADED, TIMEOUT, OUT_OF_MEMORY, CRASHED, INTEGRITY, NOT_GRADABLE)
+PRECEDENCE = (INTEGRITY, OUT_OF_MEMORY, TIMEOUT, CRASHED)  # the status of a submission with several incidents
+COLUMNS = ("id", "total", *COMPONENT_NAMES, "status", "seconds", "reason")
+REASON_LIMIT = 300
+
+
+def status_of(incidents) -> tuple[str, str]:
+    """(status, reason) from a list of (status, reason) incidents, by PRECEDENCE."""
+    for status in PRECEDENCE:
+        reasons = [r for s, r in incidents if s == status]
+        if reasons:
+            more = f" (and {len(reasons) - 1} more)" if len(reasons) > 1 else ""
+            return status, reasons[0] + more
+    return GRADED, ""
+
+
+def cell(text: str) -> str:
+    """One line, bounded, and never read as a formula by a spreadsheet."""
+    text = " ".join(str(text).split())[:REASON_LIMIT]
+    return "'" + text if text[:1] in ("=", "+", "-", "@", "\t", "\r") else text
+
+
+def make_row(sid: str, scores: dict, status: str, reason: str, seconds: float) -> dict:
+    row = {"id": sid, "total": f"{sum(scores.values()):.2f}", "status": status, "seconds": f"{seconds:.1f}",
+           "reason": cell(reason)}
+    for c in COMPONENT_NAMES:
+        row[c] = f"{scores.get(c, 0.0):.2f}"
+    return row
+
+
+def read(path) -> dict[str, dict]:
+    """id -> row of an existing gradebook (empty if there is none or it is unreadable)."""
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return {}
+    rows = {}
+    for row in csv.DictReader(io.StringIO(text)):
+        if row.get("id") and row.get("status") in STATUSES:
+            rows[row["id"]] = {c: row.get(c, "") for c in COLUMNS}
+    return rows
+
+
+def write(path, rows: dict[str, dict]) -> None:
+    """Write all rows, sorted by id, atomically (a reader never sees half a file)."""
+    path = Path(path)
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    for sid in sorted(rows):
+        writer.writerow({c: rows[sid].get(c, "") for c in COLUMNS})
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.partial")
+    tmp.write_text(out.getvalue(), encoding="utf-8")
+    os.replace(tmp, path)

@@ -1,0 +1,139 @@
+"""Gradescope: building the autograder zip, and what its run_autograder runs.
+
+``build_autograder`` writes a zip with ``setup.sh`` (installs the dependencies),
+``run_autograder``, ``autograder.json`` (limits) and ``massspring/``: the framework and the
+whole grader without the solution components or the instructor commands, the public scenes
+in ``massspring/assets`` and the extra (usually hidden) scenes in ``massspring/scenes/hidden``,
+each with its stored reference data. A scene is hidden unless byte-identical to a public one.
+
+``python -m massspring.grader.instructor.gradescope --root ROOT`` (what run_autograder runs, ROOT from
+$AUTOGRADER_ROOT, default /autograder) grades ROOT/submission in the same sandbox as
+``massspring batch`` and writes ROOT/results/results.json. The submission's code never runs
+in this process, so it cannot write that file itself; run_autograder also makes ROOT/source
+(the scenes and stored data) unreadable to anyone but root, and the sandbox user is not root.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+import zipfile
+from pathlib import Path
+
+SETUP_SH = """#!/usr/bin/env bash
+# Gradescope runs this once, as root, when the autograder image is built.
+set -euo pipefail
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends python3 python3-pip python3-venv >/dev/null
+python3 -m pip install --break-system-packages -q {deps} 2>/dev/null || python3 -m pip install -q {deps}
+"""
+
+RUN_AUTOGRADER = """#!/usr/bin/env bash
+# Gradescope runs this for every submission, as root. AUTOGRADER_ROOT (default /autograder)
+# lets a test run it against a folder laid out like Gradescope's; MASSSPRING_PYTHON picks the
+# interpreter (default python3).
+set -u
+ROOT="${AUTOGRADER_ROOT:-/autograder}"
+PYTHON="${MASSSPRING_PYTHON:-python3}"
+SOURCE="$ROOT/source"
+mkdir -p "$ROOT/results"
+# the scenes and stored data are for the grader only (the sandbox user is not root)
+chmod -R go-rwx "$SOURCE" 2>/dev/null || true
+cd "$SOURCE"
+PYTHONPATH="$SOURCE" exec "$PYTHON" -m massspring.grader.instructor.gradescope --root "$ROOT"
+"""
+
+
+def _dependencies() -> str:
+    from massspring.grader.instructor.project import dependencies
+    return " ".join(f"'{d}'" for d in dependencies())
+
+
+def build_autograder(outzip: Path, public: Path, hidden: Path | None, timeout: float = 600.0,
+                     memory_mb: int = 1024) -> Path:
+    from massspring.grader.instructor.handout import copy_framework, copy_grader, store_scenes
+
+    outzip = Path(outzip).resolve()
+    with tempfile.TemporaryDirectory(prefix="massspring-gradescope-") as tmp:
+        root = Path(tmp)
+        source = root / "massspring"
+        source.mkdir()
+        copy_framework(source)
+        copy_grader(source, leave_out=())
+        store_scenes(public, source / "assets")
+        if hidden is not None:
+            store_scenes(hidden, source / "scenes" / "hidden")
+        (root / "setup.sh").write_text(SETUP_SH.format(deps=_dependencies()))
+        (root / "run_autograder").write_text(RUN_AUTOGRADER)
+        (root / "autograder.json").write_text(json.dumps({"timeout": timeout, "memory_mb": memory_mb}) + "\n")
+        tmp_zip = outzip.with_name(outzip.name + ".partial")
+        with zipfile.ZipFile(tmp_zip, "w", zipfile.ZIP_DEFLATED) as z:
+            for path in sorted(root.rglob("*")):
+                if path.is_file():
+                    info = zipfile.ZipInfo.from_file(path, path.relative_to(root).as_posix())
+                    if path.name in ("setup.sh", "run_autograder"):
+                        info.external_attr = (0o100755 << 16)
+                    info.compress_type = zipfile.ZIP_DEFLATED
+                    z.writestr(info, path.read_bytes())
+        os.replace(tmp_zip, outzip)
+    return outzip
+
+
+def grade_gradescope(root: Path) -> dict:
+    """Grade ROOT/submission against the scenes in ROOT/source; write ROOT/results/results.json."""
+    from massspring.grader.instructor import archive
+    from massspring.grader.instructor.batch import BatchOptions, _Context, grade_entry, load_runs
+    from massspring.grader.runner import reference_runs
+    from massspring.grader.sandbox.launch import Framework, remove_tree
+
+    source = root / "source" / "massspring"
+    config = json.loads((root / "source" / "autograder.json").read_text())
+    results = root / "results"
+    results.mkdir(parents=True, exist_ok=True)
+    runs, problems = load_runs(source / "assets", source / "assets")
+    hidden_dir = source / "scenes" / "hidden"
+    if hidden_dir.is_dir():
+        from massspring.grader.instructor.batch import public_digests
+        import hashlib
+        public = public_digests(source / "assets")
+        more, more_problems = reference_runs(hidden_dir, names_root=source / "scenes", hidden=lambda p: hashlib.sha256(
+            Path(p).read_bytes()).hexdigest() not in public)
+        runs, problems = runs + more, problems + more_problems
+    work_root = Path(tempfile.mkdtemp(prefix="massspring-autograder-"))
+    try:
+        os.chmod(work_root, 0o711)
+        for name, mode in (("stage", 0o700), ("sandbox", 0o711)):
+            (work_root / name).mkdir()
+            os.chmod(work_root / name, mode)
+        outdir = work_root / "stage" / "out"
+        options = BatchOptions(submissions=root / "submission", outdir=outdir, scenes=source / "assets",
+                               jobs=1, timeout=float(config.get("timeout", 600)),
+                               memory_mb=int(config.get("memory_mb", 1024)))
+        framework = Framework(work_root / "framework")
+        private = [root / "source", root / "results", root / "submission", work_root]
+        ctx = _Context(runs, framework, options, [str(Path(p).resolve()) for p in private], work_root)
+        entry = archive.Entry("submission", root / "submission", "folder")
+        row = grade_entry(entry, 0, ctx)
+        data = json.loads((outdir / "submission" / "results.json").read_text())
+        if problems:
+            data["output"] = data.get("output", "") + "\n" + "\n".join(problems)
+        from massspring.grader.report.render import write_json_data
+        write_json_data(data, results / "results.json")
+        return row
+    finally:
+        remove_tree(str(work_root))
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m massspring.grader.instructor.gradescope")
+    parser.add_argument("--root", default=os.environ.get("AUTOGRADER_ROOT", "/autograder"))
+    args = parser.parse_args(argv)
+    row = grade_gradescope(Path(args.root).resolve())
+    print(f"{row['total']} / 100 ({row['status']}{': ' + row['reason'] if row['reason'] else ''})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

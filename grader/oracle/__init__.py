@@ -1,0 +1,1 @@
+"""The scene oracle: reference runs, stored reference data, composing a candidate's steps, comparing."""

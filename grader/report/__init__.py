@@ -1,0 +1,1 @@
+"""Results as values, and rendering them: terminal text, Markdown feedback, Gradescope's JSON."""

@@ -1,0 +1,34 @@
+"""Where the installed package's own files are, found through the package, never the current folder.
+
+The bundled scenes (``assets``), the student template and the package root ship inside the
+wheel as package data; everything that copies them (handout, Gradescope zip, sandbox) asks here.
+"""
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+
+def _folder(package: str) -> Path:
+    # an installed wheel (or a checkout) is a real folder; a zipped install is not supported
+    return Path(str(resources.files(package)))
+
+
+def root() -> Path:
+    """The ``massspring`` folder: reference/, grader/, assets/, student_template/."""
+    return _folder("massspring.reference").parent
+
+
+def assets() -> Path:
+    """The bundled public scenes."""
+    return root() / "assets"
+
+
+def student_template() -> Path:
+    """The four stub files a student starts from."""
+    return root() / "student_template"
+
+
+def solution() -> Path:
+    """The reference solution's four files (massspring.reference.solution)."""
+    return root() / "reference" / "solution"

@@ -1,0 +1,30 @@
+"""A fresh venv with one project installed (not editable), for tests of what users install.
+
+The venv gets this interpreter's dependencies (numpy, lxml, ...) through a path file naming the
+running environment's site-packages (not system_site_packages, which would give the base
+interpreter's, not this venv's). A plain path line runs no .pth of that folder, so an editable
+massspring there is not seen; the project installed into the venv comes first on sys.path.
+"""
+import importlib.util
+import subprocess
+import sys
+import sysconfig
+import venv
+from pathlib import Path
+
+
+def fresh_venv(where: Path, project: Path) -> Path:
+    """Create a venv at ``where``, install ``project`` (a folder or a wheel) into it; its python."""
+    venv.EnvBuilder(with_pip=False).create(where)
+    python = where / "bin" / "python"
+    site = subprocess.run([str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                          capture_output=True, text=True, check=True).stdout.strip()
+    ours = {sysconfig.get_paths()[k] for k in ("purelib", "platlib")}
+    (Path(site) / "_massspring_test_deps.pth").write_text("".join(f"{p}\n" for p in sorted(ours)))
+    # build with this environment's setuptools where it has one (no download), else pip's isolated build
+    local = all(importlib.util.find_spec(m) for m in ("setuptools", "wheel"))
+    isolation = ["--no-build-isolation"] if local else []
+    done = subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install", "--no-deps", "-q",
+                           *isolation, str(project)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    return python
