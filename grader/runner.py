@@ -19,7 +19,8 @@ from massspring.reference.contract import COMPONENT_NAMES
 from massspring.reference.scene_file import SceneError, load_scene
 
 from massspring.grader.checks.force_checks import FORCE_CHECKS
-from massspring.grader.checks.guard import FAILED, TIMED_OUT, Outcome, guarded
+from massspring.grader.checks.guard import Outcome, guarded
+from massspring.grader.status import FAILED, TIMED_OUT
 from massspring.grader.checks.integrator_checks import INTEGRATOR_CHECKS
 from massspring.grader.report.results import CheckResult, GradeReport, assign_points, load_weights
 from massspring.grader.oracle.scene_checks import ReferenceRun, compare_steps, free_run_divergence, scene_name

@@ -22,7 +22,7 @@ from pathlib import Path
 from massspring.grader.checks.check_failed import CheckFailed
 from massspring.grader.worker.submission import CappedText
 
-PASSED, FAILED, NOT_IMPLEMENTED, CRASHED, TIMED_OUT = "passed", "failed", "not implemented", "crashed", "timed out"
+from massspring.grader.status import CRASHED, FAILED, NOT_IMPLEMENTED, PASSED, TIMED_OUT
 
 
 class CheckTimeout(BaseException):

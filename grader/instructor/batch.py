@@ -29,7 +29,8 @@ from massspring.reference.contract import COMPONENT_NAMES
 
 from massspring.grader.instructor import archive
 from massspring.grader.instructor import gradebook
-from massspring.grader.checks.guard import TIMED_OUT, SubmissionProcessError
+from massspring.grader.checks.guard import SubmissionProcessError
+from massspring.grader.status import TIMED_OUT
 from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
     write_json_data, write_text
 from massspring.reference import package

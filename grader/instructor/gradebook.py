@@ -17,10 +17,8 @@ from pathlib import Path
 
 from massspring.reference.contract import COMPONENT_NAMES
 
-GRADED, TIMEOUT, OUT_OF_MEMORY, CRASHED, INTEGRITY, NOT_GRADABLE = (
-    "graded", "timeout", "out-of-memory", "crashed", "integrity", "not-gradable")
-STATUSES = (GRADED, TIMEOUT, OUT_OF_MEMORY, CRASHED, INTEGRITY, NOT_GRADABLE)
-PRECEDENCE = (INTEGRITY, OUT_OF_MEMORY, TIMEOUT, CRASHED)  # the status of a submission with several incidents
+from massspring.grader.status import (CRASHED, ERROR, GRADED, INTEGRITY, NOT_GRADABLE, OUT_OF_MEMORY,  # noqa: F401
+                                      PRECEDENCE, STATUSES, TIMEOUT)
 COLUMNS = ("id", "total", *COMPONENT_NAMES, "status", "seconds", "reason")
 REASON_LIMIT = 300
 

@@ -8,7 +8,7 @@ from collections import defaultdict
 
 from massspring.reference.contract import COMPONENT_NAMES
 
-from massspring.grader.checks.guard import NOT_IMPLEMENTED
+from massspring.grader.status import NOT_IMPLEMENTED
 from massspring.grader.report.results import GradeReport
 
 _COLOURS = {"ok": "\033[32m", "bad": "\033[31m", "todo": "\033[33m", "dim": "\033[2m", "bold": "\033[1m", "end": "\033[0m"}

@@ -105,7 +105,8 @@ class Framework:
         shutil.copytree(src / "reference", dest / "reference", dirs_exist_ok=True,
                         ignore=lambda d, names: [*ignore(d, names), *(["solution"] if Path(d) == src / "reference" else [])])
         shutil.copytree(src / "grader" / "worker", dest / "grader" / "worker", ignore=ignore, dirs_exist_ok=True)
-        shutil.copy2(src / "grader" / "__init__.py", dest / "grader" / "__init__.py")
+        for name in ("__init__.py", "status.py"):  # the worker's only imports outside its package
+            shutil.copy2(src / "grader" / name, dest / "grader" / name)
         (self.root / "boot.py").write_text(BOOT.format(framework=str(self.root)))
         for dirpath, dirnames, filenames in os.walk(self.root):
             os.chmod(dirpath, 0o755)

@@ -28,13 +28,14 @@ import numpy as np
 
 from massspring.grader.worker.check_scene import CheckScene
 from massspring.grader.worker.evaluate import OFF_FRAME, RAISED, STATE, Failure
-from massspring.grader.checks.guard import CRASHED, TIMED_OUT, StudentBaseException, SubmissionProcessError
+from massspring.grader.checks.guard import StudentBaseException, SubmissionProcessError
 from massspring.grader.worker.protocol import ProtocolError, pack, unpack_from
 from massspring.grader.sandbox.launch import Framework, Limits, UserLease, is_root, kill, prepare_work_dir, read_capped, remove_tree, spawn
 from massspring.grader.worker.submission import CappedText, Submission
 from massspring.reference.contract import BY_NAME, FILES
 
-INTEGRITY, OUT_OF_MEMORY, TIMEOUT, CRASH = "integrity", "out-of-memory", "timeout", "crashed"
+from massspring.grader.status import CRASHED, INTEGRITY, OUT_OF_MEMORY, TIMED_OUT, TIMEOUT
+
 LOAD_LIMIT = 10.0  # seconds to import one file
 START_LIMIT = 30.0  # seconds for the worker to start (numpy import) before loading files
 MAX_STARTS = 12  # worker (re)starts per submission before the rest is not run
@@ -142,7 +143,7 @@ class RemoteSubmission:
                 continue
             where = f" ({e.get('where')})" if e.get("where") else ""
             what = f"{e.get('what', '')}{where}"[:600]
-            self.incident(INTEGRITY if e.get("kind") == "integrity" else CRASH, what)
+            self.incident(INTEGRITY if e.get("kind") == "integrity" else CRASHED, what)
 
     # -- worker lifecycle -----------------------------------------------------------
     def start(self) -> Submission:
@@ -199,7 +200,7 @@ class RemoteSubmission:
                     if timed_out:
                         error, status = f"{filename}: importing it did not finish within {LOAD_LIMIT:g} s", TIMEOUT
                     elif isinstance(exc, ProtocolError):
-                        error, status = f"{filename}: while importing it, the process sent malformed data", CRASH
+                        error, status = f"{filename}: while importing it, the process sent malformed data", CRASHED
                     else:
                         status, text = reason
                         error = f"{filename}: the process ended while importing it ({text})"
@@ -229,7 +230,7 @@ class RemoteSubmission:
             self.incident(OUT_OF_MEMORY, f"{FILES[component]} ran out of memory while importing "
                                          f"(the limit is {self.limits.memory_mb} MB)")
         elif family in ("exit", "interrupt", "base"):
-            self.incident(CRASH, self.loaded[component]["error"][:300])
+            self.incident(CRASHED, self.loaded[component]["error"][:300])
 
     def _ended_reason(self) -> tuple[str, str]:
         """(status, words) for a worker that closed its pipe."""
@@ -237,7 +238,7 @@ class RemoteSubmission:
         try:
             code = process.wait(timeout=2)
         except Exception:
-            return CRASH, "it stopped answering"
+            return CRASHED, "it stopped answering"
         stderr = read_capped(self.worker.stderr_path, 20000)
         memory = "MemoryError" in stderr or "bad_alloc" in stderr or "Cannot allocate memory" in stderr
         if code < 0:
@@ -251,10 +252,10 @@ class RemoteSubmission:
             if memory or sig == signal.SIGKILL:
                 return OUT_OF_MEMORY, f"it was killed by {name}, probably for using too much memory " \
                                       f"(the limit is {self.limits.memory_mb} MB)"
-            return CRASH, f"it was killed by {name} (a crash in native code)"
+            return CRASHED, f"it was killed by {name} (a crash in native code)"
         if memory:
             return OUT_OF_MEMORY, f"it ran out of memory (the limit is {self.limits.memory_mb} MB)"
-        return CRASH, f"it exited with status {code}: os._exit, or exiting from native code or a thread"
+        return CRASHED, f"it exited with status {code}: os._exit, or exiting from native code or a thread"
 
     def _kill(self) -> None:
         if self.worker is not None:
@@ -322,7 +323,7 @@ class RemoteSubmission:
         except ProtocolError as exc:
             self._kill()
             reason = f"{who}: the grading process sent malformed data ({exc})"
-            self.incident(CRASH, reason)
+            self.incident(CRASHED, reason)
             raise SubmissionProcessError(CRASHED, reason) from None
         except BaseException:  # a check's time limit (guard.CheckTimeout): the worker is mid-call
             self._kill()
@@ -332,7 +333,7 @@ class RemoteSubmission:
         if reply.get("internal"):
             self._kill()
             reason = f"{who}: the grading process failed ({str(reply['internal'])[:300]})"
-            self.incident(CRASH, reason)
+            self.incident(CRASHED, reason)
             raise SubmissionProcessError(CRASHED, reason)
         return reply
 
@@ -352,7 +353,7 @@ class RemoteSubmission:
         if info.get("family") == "memory":
             self.incident(OUT_OF_MEMORY, f"{who} ran out of memory{where} (the limit is {self.limits.memory_mb} MB)")
         elif info.get("family") in ("exit", "interrupt", "base"):
-            self.incident(CRASH, f"{who} raised {type(exc).__name__}{where}, which would end the grading process")
+            self.incident(CRASHED, f"{who} raised {type(exc).__name__}{where}, which would end the grading process")
         raise exc
 
     # -- references -----------------------------------------------------------------
@@ -463,7 +464,7 @@ class _RemoteFrames:
         if not good or (failure is None and rows != n):
             s._kill()
             reason = f"{self.who}: the grading process sent malformed data"
-            s.incident(CRASH, reason)
+            s.incident(CRASHED, reason)
             raise SubmissionProcessError(CRASHED, reason)
         return (*arrays, failure)
 

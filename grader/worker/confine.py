@@ -20,7 +20,7 @@ import sys
 
 SOLUTION_PACKAGE = "massspring.reference.solution"
 PROTECTED_MODULES = frozenset({SOLUTION_PACKAGE, "massspring.reference.components"})  # and SOLUTION_PACKAGE.*
-INTEGRITY, REFUSED = "integrity", "refused"
+from massspring.grader.status import INTEGRITY, REFUSED
 _WRITE_FLAGS = os.O_WRONLY | os.O_RDWR | os.O_CREAT | os.O_TRUNC | os.O_APPEND
 _READ_EVENTS = frozenset({"os.listdir", "os.scandir", "glob.glob", "glob.glob/2", "os.chdir"})
 _WRITE_EVENTS = frozenset({"os.mkdir", "os.remove", "os.rmdir", "os.rename", "os.chmod", "os.chown",

@@ -4,7 +4,7 @@ import json
 import pytest
 
 from massspring.grader import runner
-from massspring.grader.checks.guard import TIMED_OUT
+from massspring.grader.status import TIMED_OUT
 from massspring.grader.sandbox.remote import RemoteEvaluator, RemoteSubmission
 from massspring.grader.runner import grade
 from massspring.grader.sandbox.launch import Framework, Limits

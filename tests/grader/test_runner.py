@@ -8,7 +8,7 @@ import json
 
 import pytest
 
-from massspring.grader.checks.guard import NOT_IMPLEMENTED, TIMED_OUT
+from massspring.grader.status import NOT_IMPLEMENTED, TIMED_OUT
 from massspring.grader.runner import components_exercised, grade, reference_runs, reference_submission
 from massspring.grader.worker.submission import load_submission
 from massspring.reference.contract import COMPONENT_NAMES
