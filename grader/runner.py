@@ -11,9 +11,8 @@ import glob
 import multiprocessing
 import os
 import time
-from pathlib import Path
 
-from massspring.reference.components import REFERENCE, Components, force_kinds
+from massspring.reference.components import REFERENCE, force_kinds
 from massspring.reference import package
 from massspring.reference.contract import COMPONENT_NAMES
 from massspring.reference.scene_file import SceneError, load_scene

@@ -24,5 +24,15 @@ STATUSES = (GRADED, TIMEOUT, OUT_OF_MEMORY, CRASHED, INTEGRITY, NOT_GRADABLE, ER
 PRECEDENCE = (ERROR, INTEGRITY, OUT_OF_MEMORY, TIMEOUT, CRASHED)  # the status of a submission with several incidents
 REGRADED = (ERROR,)  # statuses the next run grades again without --force
 
+
+
+class InternalError(Exception):
+    """The grader itself failed (not the submission): the row gets status ``error`` and no score."""
+
+
+def internal_reason(exc: BaseException) -> str:
+    return f"internal grader error: {type(exc).__name__}: {exc}"
+
+
 # what the worker's confinement records (a refused operation, or one that means cheating)
 REFUSED = "refused"

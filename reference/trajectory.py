@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from massspring.reference.atomic import atomic_write
+
 FORMATS = (".npz", ".bin")
 _NPZ_ARRAYS = ("t", "x", "v", "kinetic", "potential", "total")
 
@@ -90,8 +92,8 @@ class NpzWriter:
         for f in self._files.values():
             f.close()
         try:
-            partial = self.path + ".partial"
-            with zipfile.ZipFile(partial, "w", zipfile.ZIP_STORED, allowZip64=True) as z:
+            with atomic_write(self.path, "wb") as out, \
+                    zipfile.ZipFile(out, "w", zipfile.ZIP_STORED, allowZip64=True) as z:
                 for name in _NPZ_ARRAYS:
                     shape = (self.written, self.n_dofs) if name in ("x", "v") else (self.written,)
                     with open(os.path.join(self._dir, name), "rb") as src, \
@@ -99,7 +101,6 @@ class NpzWriter:
                         np.lib.format.write_array_header_1_0(
                             dst, {"descr": "<f8", "fortran_order": False, "shape": shape})
                         shutil.copyfileobj(src, dst, 1 << 20)
-            os.replace(partial, self.path)
         finally:
             shutil.rmtree(self._dir, ignore_errors=True)
 

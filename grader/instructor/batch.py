@@ -30,7 +30,7 @@ from massspring.reference.contract import COMPONENT_NAMES
 from massspring.grader.instructor import archive
 from massspring.grader.instructor import gradebook
 from massspring.grader.checks.guard import SubmissionProcessError
-from massspring.grader.status import TIMED_OUT
+from massspring.grader.status import ERROR, NOT_GRADABLE, REGRADED, STATUSES, TIMED_OUT, TIMEOUT, internal_reason
 from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
     write_json_data, write_text
 from massspring.reference import package
@@ -86,6 +86,8 @@ def load_runs(scenes, public_scenes):
                                     not in public)
     return runs, problems
 
+EXIT_GRADER_ERROR = 4  # some rows are status error (the grader failed); the rest is graded
+
 
 # -- one submission ----------------------------------------------------------------------
 @dataclass
@@ -103,7 +105,7 @@ def _outcome_incidents(report) -> list[tuple[str, str]]:
     found = []
     for r in report.results:
         if r.outcome.status == TIMED_OUT and not r.outcome.message.startswith("not run"):
-            found.append(("timeout", f"{r.component}: {r.name} did not finish in time"))
+            found.append((TIMEOUT, f"{r.component}: {r.name} did not finish in time"))
     return found
 
 
@@ -139,9 +141,9 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
         except archive.NotGradable as exc:
             reason = str(exc)
             data = not_gradable_gradescope(reason)
-            data["extra_data"] = {"status": gradebook.NOT_GRADABLE, "reason": reason, "digest": digest,
+            data["extra_data"] = {"status": NOT_GRADABLE, "reason": reason, "digest": digest,
                                   "grading": ctx.grading}
-            return (gradebook.make_row(entry.id, {}, gradebook.NOT_GRADABLE, reason, time.monotonic() - started),
+            return (gradebook.make_row(entry.id, {}, NOT_GRADABLE, reason, time.monotonic() - started),
                     data, not_gradable_markdown(entry.id, reason))
         session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
                                    budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
@@ -180,7 +182,7 @@ def _child(entry, slot, conn, ctx) -> None:
     except _Terminated:
         os._exit(1)
     except BaseException as exc:  # a grader bug: say so in the row, and grade it again next time
-        row = gradebook.make_row(entry.id, {}, gradebook.CRASHED, f"internal grader error: {type(exc).__name__}: {exc}", 0.0)
+        row = gradebook.make_row(entry.id, {}, ERROR, internal_reason(exc), 0.0)
     try:
         conn.send(row)
     finally:
@@ -192,7 +194,7 @@ def _child(entry, slot, conn, ctx) -> None:
 def _finished(entry: archive.Entry, rows: dict, outdir: Path, grading: str) -> bool:
     """Graded before, from the same bytes, with the same scenes and weights."""
     row = rows.get(entry.id)
-    if row is None or row.get("reason", "").startswith("internal grader error"):
+    if row is None or row.get("status") in REGRADED:
         return False
     try:
         extra = json.loads((outdir / entry.id / RESULTS).read_text()).get("extra_data", {})
@@ -203,7 +205,7 @@ def _finished(entry: archive.Entry, rows: dict, outdir: Path, grading: str) -> b
 
 class _Progress:
     def __init__(self, total: int, enabled: bool | None):
-        self.counts = {s: 0 for s in gradebook.STATUSES}
+        self.counts = {s: 0 for s in STATUSES}
         self.total, self.done = total, 0
         self.bar = None
         if enabled is None:
@@ -230,7 +232,7 @@ class _Progress:
 
 def summary(rows: dict) -> str:
     """Score distribution, submissions per status, the slowest ones."""
-    totals = [float(r["total"]) for r in rows.values() if r["status"] != gradebook.NOT_GRADABLE]
+    totals = [float(r["total"]) for r in rows.values() if r["status"] not in (NOT_GRADABLE, ERROR)]
     lines = [f"{len(rows)} submissions"]
     if totals:
         lines.append(f"score: mean {statistics.mean(totals):.1f}, median {statistics.median(totals):.1f}, "
@@ -243,7 +245,7 @@ def summary(rows: dict) -> str:
         for i, n in enumerate(bins):
             label = f"{10 * i:3d}-{10 * i + 10 if i < 9 else 100:<3d}"
             lines.append(f"  {label} {n:4d} {'#' * round(30 * n / width) if width else ''}")
-    lines.append("status: " + ", ".join(f"{s} {n}" for s in gradebook.STATUSES
+    lines.append("status: " + ", ".join(f"{s} {n}" for s in STATUSES
                                          if (n := sum(r['status'] == s for r in rows.values()))))
     slow = sorted(rows.values(), key=lambda r: -float(r["seconds"] or 0))[:5]
     if slow:
@@ -280,6 +282,12 @@ def run_batch(options: BatchOptions) -> int:
                   "run the same command again to grade the rest", file=sys.stderr)
             raise
     print(summary(rows))
+    errors = sorted(sid for sid, r in rows.items() if r["status"] == ERROR)
+    if errors:
+        print(f"error: {len(errors)} submission(s) were not graded because the grader itself failed "
+              f"({', '.join(errors[:10])}{', ...' if len(errors) > 10 else ''}); see the reason column of {book}. "
+              "Run the same command again to grade them.", file=sys.stderr)
+        return EXIT_GRADER_ERROR
     return 0
 
 
@@ -379,14 +387,14 @@ def _schedule(todo: list, jobs: int, ctx: _Context):
                         row = None
                 if stuck and row is None:
                     process.kill()
-                    row = gradebook.make_row(entry.id, {}, gradebook.TIMEOUT,
+                    row = gradebook.make_row(entry.id, {}, TIMEOUT,
                                              f"grading did not finish within {limit:g} s", now - started)
                 process.join(5)
                 reader.close()
                 del running[sentinel]
                 free.append(slot)
                 if row is None:
-                    row = gradebook.make_row(entry.id, {}, gradebook.CRASHED,
+                    row = gradebook.make_row(entry.id, {}, ERROR,
                                              f"internal grader error: the grading process ended with {process.exitcode}",
                                              now - started)
                 yield row

@@ -34,6 +34,7 @@ from massspring.grader.instructor import archive
 from massspring.grader.instructor import batch
 from massspring.grader.instructor import gradebook
 from massspring.grader.sandbox.launch import remove_tree
+from massspring.grader.status import ERROR, internal_reason
 from massspring.reference import package
 
 RETRIES = 2
@@ -154,8 +155,7 @@ def schedule(todo: list, runs: list, options: batch.BatchOptions, grading: str):
             try:
                 result = future.result()
             except Exception as exc:  # retries used up, or its workers kept dying
-                row = gradebook.make_row(entry.id, {}, gradebook.CRASHED,
-                                         f"internal grader error: {type(exc).__name__}: {exc}", 0.0)
+                row = gradebook.make_row(entry.id, {}, ERROR, internal_reason(exc), 0.0)
             else:
                 batch.write_outputs(options.outdir, entry.id, result["results"], result["feedback"])
                 row = result["row"]

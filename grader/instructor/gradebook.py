@@ -1,10 +1,7 @@
 """The gradebook: one CSV row per submission, rewritten atomically after each one finishes.
 
 Columns: id, total, one per component, status, seconds, reason. ``status`` is one of
-STATUSES: graded (everything ran; the score may still be low), timeout, out-of-memory,
-crashed (the submission ended or tried to end its process, or did something the sandbox
-refuses), integrity (it tried to use the reference solution or files that are not its own),
-not-gradable (the archive itself was unusable). ``reason`` says why in one line. Rows are
+STATUSES (massspring.grader.status says what each means); an ``error`` row has empty scores. ``reason`` says why in one line. Rows are
 sorted by id, so an interrupted-and-resumed batch writes the same file as an uninterrupted one
 (apart from the seconds).
 """
@@ -12,13 +9,12 @@ from __future__ import annotations
 
 import csv
 import io
-import os
 from pathlib import Path
 
+from massspring.reference.atomic import atomic_write
 from massspring.reference.contract import COMPONENT_NAMES
 
-from massspring.grader.status import (CRASHED, ERROR, GRADED, INTEGRITY, NOT_GRADABLE, OUT_OF_MEMORY,  # noqa: F401
-                                      PRECEDENCE, STATUSES, TIMEOUT)
+from massspring.grader.status import ERROR, GRADED, PRECEDENCE, STATUSES
 COLUMNS = ("id", "total", *COMPONENT_NAMES, "status", "seconds", "reason")
 REASON_LIMIT = 300
 
@@ -40,10 +36,12 @@ def cell(text: str) -> str:
 
 
 def make_row(sid: str, scores: dict, status: str, reason: str, seconds: float) -> dict:
-    row = {"id": sid, "total": f"{sum(scores.values()):.2f}", "status": status, "seconds": f"{seconds:.1f}",
-           "reason": cell(reason)}
+    """A gradebook row; an ``error`` row (the grader failed) has no score at all, not a zero."""
+    graded = status != ERROR
+    row = {"id": sid, "total": f"{sum(scores.values()):.2f}" if graded else "", "status": status,
+           "seconds": f"{seconds:.1f}", "reason": cell(reason)}
     for c in COMPONENT_NAMES:
-        row[c] = f"{scores.get(c, 0.0):.2f}"
+        row[c] = f"{scores.get(c, 0.0):.2f}" if graded else ""
     return row
 
 
@@ -68,6 +66,5 @@ def write(path, rows: dict[str, dict]) -> None:
     writer.writeheader()
     for sid in sorted(rows):
         writer.writerow({c: rows[sid].get(c, "") for c in COLUMNS})
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.partial")
-    tmp.write_text(out.getvalue(), encoding="utf-8")
-    os.replace(tmp, path)
+    with atomic_write(path, encoding="utf-8") as f:
+        f.write(out.getvalue())

@@ -22,6 +22,8 @@ import tempfile
 import zipfile
 from pathlib import Path
 
+from massspring.reference.atomic import atomic_write
+
 SETUP_SH = """#!/usr/bin/env bash
 # Gradescope runs this once, as root, when the autograder image is built.
 set -euo pipefail
@@ -68,8 +70,7 @@ def build_autograder(outzip: Path, public: Path, hidden: Path | None, timeout: f
         (root / "setup.sh").write_text(SETUP_SH.format(deps=_dependencies()))
         (root / "run_autograder").write_text(RUN_AUTOGRADER)
         (root / "autograder.json").write_text(json.dumps({"timeout": timeout, "memory_mb": memory_mb}) + "\n")
-        tmp_zip = outzip.with_name(outzip.name + ".partial")
-        with zipfile.ZipFile(tmp_zip, "w", zipfile.ZIP_DEFLATED) as z:
+        with atomic_write(outzip, "wb") as out, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
             for path in sorted(root.rglob("*")):
                 if path.is_file():
                     info = zipfile.ZipInfo.from_file(path, path.relative_to(root).as_posix())
@@ -77,7 +78,6 @@ def build_autograder(outzip: Path, public: Path, hidden: Path | None, timeout: f
                         info.external_attr = (0o100755 << 16)
                     info.compress_type = zipfile.ZIP_DEFLATED
                     z.writestr(info, path.read_bytes())
-        os.replace(tmp_zip, outzip)
     return outzip
 
 

@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
+from massspring.reference.atomic import atomic_write
 from massspring.reference.scene_file import SceneError, SceneSpec
 
 from massspring.grader.oracle.scene_checks import FORCE_ORDER, ReferenceRun, reference_run
@@ -50,10 +50,8 @@ def save_run(run: ReferenceRun, scene_path, out_path=None) -> Path:
             "kinds": [k for k in FORCE_ORDER if k in run.grads]}
     arrays = {"x": run.x, "v": run.v, "meta": np.array(json.dumps(meta))}
     arrays.update({f"grad_{kind}": g for kind, g in run.grads.items()})
-    tmp = out.with_name(out.name + ".partial")
-    with open(tmp, "wb") as f:
+    with atomic_write(out, "wb") as f:
         np.savez_compressed(f, **arrays)
-    os.replace(tmp, out)
     return out
 
 

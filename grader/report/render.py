@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import json
 import os
-import sys
 from collections import defaultdict
 
+from massspring.reference.atomic import atomic_write
 from massspring.reference.contract import COMPONENT_NAMES
 
 from massspring.grader.status import NOT_IMPLEMENTED
@@ -81,10 +81,7 @@ def to_gradescope(report: GradeReport) -> dict:
 
 
 def write_json(report: GradeReport, path: str) -> None:
-    tmp = path + ".partial"
-    with open(tmp, "w") as f:
-        json.dump(to_gradescope(report), f, indent=2)
-    os.replace(tmp, path)
+    write_json_data(to_gradescope(report), path)
 
 
 def render_markdown(report: GradeReport, status: str = "graded", reason: str = "") -> str:
@@ -116,16 +113,10 @@ def not_gradable_gradescope(reason: str) -> dict:
 
 def write_json_data(data: dict, path) -> None:
     """Write JSON atomically (a crash never leaves half a file)."""
-    path = os.fspath(path)
-    tmp = path + ".partial"
-    with open(tmp, "w") as f:
+    with atomic_write(path) as f:
         json.dump(data, f, indent=2)
-    os.replace(tmp, path)
 
 
 def write_text(text: str, path) -> None:
-    path = os.fspath(path)
-    tmp = path + ".partial"
-    with open(tmp, "w", encoding="utf-8") as f:
+    with atomic_write(path, encoding="utf-8") as f:
         f.write(text)
-    os.replace(tmp, path)

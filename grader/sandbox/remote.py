@@ -34,7 +34,7 @@ from massspring.grader.sandbox.launch import Framework, Limits, UserLease, is_ro
 from massspring.grader.worker.submission import CappedText, Submission
 from massspring.reference.contract import BY_NAME, FILES
 
-from massspring.grader.status import CRASHED, INTEGRITY, OUT_OF_MEMORY, TIMED_OUT, TIMEOUT
+from massspring.grader.status import CRASHED, INTEGRITY, OUT_OF_MEMORY, TIMED_OUT, TIMEOUT, InternalError
 
 LOAD_LIMIT = 10.0  # seconds to import one file
 START_LIMIT = 30.0  # seconds for the worker to start (numpy import) before loading files
@@ -171,7 +171,7 @@ class RemoteSubmission:
             limits = Limits(**{**self.limits.__dict__, "cpu_seconds": max(1.0, self.deadline - time.monotonic()) + 2})
             self.worker = spawn(self.framework, self.work_dir, self.capture_dir, limits, self.uid)
             self.pipe = _Pipe(self.worker.from_worker, self.worker.to_worker)
-            loading = None
+            loading, student_ran = None, False
             try:
                 self._send({"op": "hello", "student_dir": self.student_dir, "work_dir": self.work_dir,
                             "framework_dir": str(self.framework.root), "uid": self.uid, "gid": self.uid,
@@ -182,7 +182,7 @@ class RemoteSubmission:
                     self._events(message.get("events"))
                     op = message.get("op")
                     if op == "loading":
-                        loading, limit = str(message.get("component")), LOAD_LIMIT
+                        loading, limit, student_ran = str(message.get("component")), LOAD_LIMIT, True
                     elif op == "loaded":
                         self._loaded(message)
                         loading, limit = None, START_LIMIT
@@ -213,8 +213,11 @@ class RemoteSubmission:
                     continue
                 if timed_out and time.monotonic() >= self.deadline:
                     self._over_budget()
-                raise SubmissionProcessError(CRASHED, "the grading process could not start"
-                                             + (f": {detail}" if detail else "")) from None
+                if student_ran:
+                    raise SubmissionProcessError(CRASHED, "the process ended after importing the submission"
+                                                 + (f": {detail}" if detail else "")) from None
+                # no student code has run in this process yet: the grader's own worker failed
+                raise InternalError("the sandbox worker could not start" + (f": {detail}" if detail else "")) from None
             except BaseException:
                 self._kill()
                 raise

@@ -33,7 +33,7 @@ from massspring.grader.worker import protocol
 from massspring.grader.worker.check_scene import CheckScene
 from massspring.grader.worker.confine import Confinement
 from massspring.reference.contract import FILES
-from massspring.grader.worker.submission import CappedText, _load_one
+from massspring.grader.worker.submission import CappedText, load_one
 
 # Modules a submission may import, imported while the worker can still read the Python
 # installation (it may not after dropping privileges, e.g. when Python lives under /root).
@@ -141,7 +141,7 @@ class Worker:
             saved = sys.stdout, sys.stderr
             sys.stdout = sys.stderr = out
             try:
-                cls, error, output = _load_one(Path(config["student_dir"]) / filename, component)
+                cls, error, output = load_one(Path(config["student_dir"]) / filename, component)
                 family = ""
             except BaseException as exc:  # KeyboardInterrupt, MemoryError in odd places
                 cls, output = None, out.getvalue()

@@ -60,7 +60,7 @@ def _where(exc: BaseException, path: Path) -> str:
     return f"{path.name} line {line}" if line else path.name
 
 
-def _load_one(path: Path, class_name: str):
+def load_one(path: Path, class_name: str):
     """(class or None, error message or None, captured output)."""
     if not path.is_file():
         return None, f"{path.name} is missing from {path.parent}", ""
@@ -98,7 +98,7 @@ def load_submission(folder) -> Submission:
     folder = Path(folder).resolve()
     sub = Submission(folder=folder)
     for component, filename in FILES.items():
-        cls, error, output = _load_one(folder / filename, component)
+        cls, error, output = load_one(folder / filename, component)
         if cls is not None:
             sub.classes[component] = cls
         if error is not None:

@@ -45,6 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
+from massspring.reference.bench.common import SHORT, STABLE_GROWTH, default_scenes, table
 from massspring.reference.bench.analytic import INTEGRATORS, NoClosedForm, Solution, frame_energies, frame_momenta, solution_for
 
 REPEATS = 5  # wall time: the minimum over this many runs
@@ -56,14 +57,6 @@ ASYMPTOTIC_H_OMEGA = 0.1  # and h * omega up to which it does
 MIN_ORDER_POINTS = 3
 DISCRETE_STEPS = 64  # h = T / 64 for the exact discrete comparison
 DISCRETE_TOLERANCE = 1e-9  # agreement (relative to L) that counts as exact to rounding
-SHORT = {"explicit-euler": "explicit", "symplectic-euler": "symplectic",
-         "linearized-implicit-euler": "linearized", "implicit-euler": "implicit"}
-
-
-def default_scenes(folder: str) -> Path:
-    """A folder of the bundled scenes."""
-    from massspring.reference import package
-    return package.assets() / folder
 
 
 @dataclass
@@ -170,7 +163,6 @@ def measure(spec, solution: Solution, integrator: str, steps: int, duration: flo
     """Run, time and score one point of the sweep."""
     from massspring.reference.components import build_scene
     from massspring.reference.watch import energy_scale
-    from massspring.reference.bench.stability import STABLE_GROWTH
 
     h = duration / steps
     X, V, failed = trajectory(spec, integrator, h, steps)
@@ -271,15 +263,6 @@ def _g(value, digits: int = 3) -> str:
     return f"{value:.{digits}g}"
 
 
-def _table(headers: list[str], rows: list[list[str]], indent: str = "  ") -> list[str]:
-    widths = [max(len(h), *(len(r[c]) for r in rows)) if rows else len(h) for c, h in enumerate(headers)]
-    left = {0}
-
-    def line(cells):
-        return indent + "  ".join(c.ljust(w) if i in left else c.rjust(w) for i, (c, w) in enumerate(zip(cells, widths)))
-    return [line(headers), indent + "  ".join("-" * w for w in widths)] + [line(r) for r in rows]
-
-
 def format_case(report: CaseReport) -> str:
     s = report.solution
     lines = [f"{report.name}: {s.title}",
@@ -300,7 +283,7 @@ def format_case(report: CaseReport) -> str:
         if s.conserves_angular_momentum:
             row.append(_g(p.angular, 2))
         rows.append(row)
-    return "\n".join(lines + _table(headers, rows))
+    return "\n".join(lines + table(headers, rows))
 
 
 def format_orders(reports: list[CaseReport]) -> str:
@@ -311,7 +294,7 @@ def format_orders(reports: list[CaseReport]) -> str:
     rows = []
     for r in reports:
         rows.append([r.name] + [("n/a" if o.order is None else f"{o.order:.3f}") + f" ({o.points})" for o in r.orders])
-    return "\n".join(lines + _table(["scene"] + [SHORT.get(i, i) for i in integrators], rows))
+    return "\n".join(lines + table(["scene"] + [SHORT.get(i, i) for i in integrators], rows))
 
 
 def format_discrete(reports: list[CaseReport]) -> str:
@@ -325,7 +308,7 @@ def format_discrete(reports: list[CaseReport]) -> str:
             else:
                 verdict = "exact to rounding: the error is discretisation" if c.exact else "MISMATCH: a bug"
             rows.append([r.name, c.integrator, _g(c.deviation, 2), _g(c.error, 3), verdict])
-    return "\n".join(lines + _table(["scene", "integrator", "deviation", "error", "verdict"], rows))
+    return "\n".join(lines + table(["scene", "integrator", "deviation", "error", "verdict"], rows))
 
 
 def format_report(reports: list[CaseReport]) -> str:

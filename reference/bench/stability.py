@@ -48,10 +48,9 @@ from pathlib import Path
 
 import numpy as np
 
-from massspring.reference.bench.accuracy import SHORT, _table, default_scenes
+from massspring.reference.bench.common import SHORT, STABLE_GROWTH, default_scenes, table
 from massspring.reference.bench.analytic import INTEGRATORS
 
-STABLE_GROWTH = 100.0  # a stable run's energy stays at most E0 + STABLE_GROWTH * S
 STEPS = 10_000
 QUICK_STEPS = 2_000
 CHECK_EVERY = 10
@@ -316,7 +315,7 @@ def format_report(cases: list[CaseResult], steps: int = STEPS) -> str:
             h_omega = f"{r.value * case.theory.omega:.4g}" if not case.theory.encounter else f"{r.value * case.theory.omega:.3g} (h/tau_p)"
             rows.append([case.name, SHORT[r.integrator], measured, h_omega, _limit(r.theory), ratio,
                          _limit(r.estimate) if r.estimate is not None else "-"])
-    lines += _table(["case", "integrator", "largest stable dt", "h*omega", "theory", "measured / theory",
+    lines += table(["case", "integrator", "largest stable dt", "h*omega", "theory", "measured / theory",
                      "diagnostics"], rows)
     lines += [f"  {case.name}: {case.note}" for case in cases if case.theory is None]
     lines += [f"  {case.name}: {NOTES[case.name]}" for case in cases if case.name in NOTES and case.theory is not None]

@@ -13,5 +13,5 @@ One module per concept:
   what they report as a user's mistake (exit status 2).
 
 Pillow, imageio-ffmpeg and matplotlib come with the ``plot`` extra (``pip install ".[plot]"``);
-they are imported only when needed, and ``_extras.require`` says which extra to install.
+they are imported only when needed, and ``extras.require`` says which extra to install.
 """

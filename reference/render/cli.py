@@ -87,7 +87,7 @@ def add_parsers(sub) -> None:
 def _guarded(command):
     """Report a missing extra or a bad request as one line and exit status 2."""
     def guarded(args) -> int:
-        from massspring.reference.render._extras import MissingExtra
+        from massspring.reference.render.extras import MissingExtra
         from massspring.reference.render.errors import RenderError
 
         try:
@@ -113,7 +113,7 @@ def run_render(args) -> int:
 
     from massspring.reference.progress import progress_bar
     from massspring.reference.simulation import settings_for
-    from massspring.reference.render._extras import require
+    from massspring.reference.render.extras import require
     from massspring.reference.render.errors import RenderError
     from massspring.reference.render.movie import check_writable, mp4_or_fallback, output_kind
     from massspring.reference.render.recording import frame_times, record
@@ -194,7 +194,7 @@ def _write(rec, viewport, kind: str, out: str, args, chosen: int | None) -> int:
 def run_plot(args) -> int:
     from massspring.reference.progress import progress_bar
     from massspring.reference.simulation import settings_for
-    from massspring.reference.render._extras import require
+    from massspring.reference.render.extras import require
     from massspring.reference.render.history import run_history
     from massspring.reference.render.movie import check_writable
     from massspring.reference.render.plot import ORBIT_INTEGRATORS, energy_figure, is_two_body_gravitation, save_figure

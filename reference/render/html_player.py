@@ -2,7 +2,7 @@
 
 The trajectory is embedded as base64 little-endian float32 (positions of every frame, and
 the finer samples of particle paths); colours as base64 RGB bytes, once, plus a new set for
-each frame where a script changed them. The page itself is ``_player_template.PAGE``.
+each frame where a script changed them. The page itself is ``player_template.PAGE``.
 """
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ import os
 
 import numpy as np
 
-from massspring.reference.render._player_template import PAGE
+from massspring.reference.render.player_template import PAGE
 from massspring.reference.render.errors import RenderError
 from massspring.reference.render.raster import readout_color
 from massspring.reference.render.viewport import Viewport

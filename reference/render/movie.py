@@ -13,7 +13,7 @@ from typing import Iterable
 
 import numpy as np
 
-from massspring.reference.render._extras import available, require
+from massspring.reference.render.extras import available, require
 from massspring.reference.render.errors import RenderError
 
 KINDS = {".mp4": "mp4", ".gif": "gif", ".png": "png", ".html": "html", ".htm": "html"}

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from massspring.reference.render._extras import require
+from massspring.reference.render.extras import require
 from massspring.reference.render.errors import RenderError
 from massspring.reference.render.history import History
 

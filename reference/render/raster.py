@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from massspring.reference.render._extras import require
+from massspring.reference.render.extras import require
 from massspring.reference.render.viewport import Viewport
 
 SUPERSAMPLE = 3

@@ -214,4 +214,4 @@ def test_a_resubmission_or_new_scenes_are_graded_again(tmp_path):
     assert not _finished(entry, rows, out, grading_digest(scenes))  # the scenes changed
     (tmp_path / "correct" / "spring_force.py").write_text("# resubmitted\n")
     assert not _finished(entry, rows, out, grading)  # the submission changed
-    assert not _finished(entry, {"correct": {"reason": "internal grader error: x"}}, out, grading)
+    assert not _finished(entry, {"correct": {"status": "error", "reason": "internal grader error: x"}}, out, grading)
