@@ -31,7 +31,3 @@ def small_runs(small_scenes):
     runs, problems = reference_runs(small_scenes)
     assert not problems and len(runs) == len(SMALL_SCENES)
     return runs
-
-
-def pytest_configure(config):
-    config.addinivalue_line("markers", "slow: builds and installs things (a handout in a fresh venv); about 20 s")
