@@ -8,7 +8,8 @@ gradebook's ``status`` column, the sandbox's incidents) is one of STATUSES:
 - crashed: it ended (or tried to end) its process, or broke the protocol;
 - integrity: it tried something the sandbox refuses (the solution, other files, processes, ...);
 - not-gradable: the archive itself was unusable;
-- error: the grader itself failed. Never a grade: no score, and the next run grades it again.
+- error: the grader itself failed. Never a grade: no score, and the next run grades it again;
+- missing: on the roster (``batch --roster``), but no submission was found. No score.
 
 The worker (inside the sandbox) imports this module too: it depends on nothing.
 """
@@ -18,9 +19,9 @@ PASSED, FAILED, NOT_IMPLEMENTED, CRASHED, TIMED_OUT = "passed", "failed", "not i
 CHECK_OUTCOMES = (PASSED, FAILED, NOT_IMPLEMENTED, CRASHED, TIMED_OUT)
 
 # a submission's status
-GRADED, TIMEOUT, OUT_OF_MEMORY, INTEGRITY, NOT_GRADABLE, ERROR = (
-    "graded", "timeout", "out-of-memory", "integrity", "not-gradable", "error")
-STATUSES = (GRADED, TIMEOUT, OUT_OF_MEMORY, CRASHED, INTEGRITY, NOT_GRADABLE, ERROR)
+GRADED, TIMEOUT, OUT_OF_MEMORY, INTEGRITY, NOT_GRADABLE, ERROR, MISSING = (
+    "graded", "timeout", "out-of-memory", "integrity", "not-gradable", "error", "missing")
+STATUSES = (GRADED, TIMEOUT, OUT_OF_MEMORY, CRASHED, INTEGRITY, NOT_GRADABLE, ERROR, MISSING)
 PRECEDENCE = (ERROR, INTEGRITY, OUT_OF_MEMORY, TIMEOUT, CRASHED)  # the status of a submission with several incidents
 REGRADED = (ERROR,)  # statuses the next run grades again without --force
 

@@ -6,14 +6,15 @@ private folder (grader.archive), starts its sandboxed worker (grader.remote, gra
 and runs the same checks as ``massspring grade`` against it; it writes OUTDIR/<id>/results.json
 and feedback.md atomically and hands its gradebook row back. The main process rewrites
 OUTDIR/gradebook.csv atomically after every row, so killing the batch loses no finished
-result, and running the same command again grades only what is missing (``--force``: all;
-``--only ID``: that one). Scenes not byte-identical to a public (bundled) scene are hidden:
+result, and running the same command again grades only what is missing or stale, and says why
+(grader.regrade; ``--force``: all; ``--only ID``: that one). ``--roster`` adds a missing row per
+student without a submission (grader.roster). At the end it writes OUTDIR/class-report.html and
+.md (grader.class_report). Scenes not byte-identical to a public (bundled) scene are hidden:
 their feedback never shows a reference state.
 """
 from __future__ import annotations
 
 import hashlib
-import json
 import multiprocessing
 import multiprocessing.connection
 import os
@@ -28,9 +29,9 @@ from pathlib import Path
 from massspring.reference.contract import COMPONENT_NAMES
 
 from massspring.grader.instructor import archive
-from massspring.grader.instructor import gradebook
+from massspring.grader.instructor import class_report, gradebook, regrade, roster as rosters
 from massspring.grader.checks.guard import SubmissionProcessError
-from massspring.grader.status import ERROR, NOT_GRADABLE, REGRADED, STATUSES, TIMED_OUT, TIMEOUT, internal_reason
+from massspring.grader.status import ERROR, MISSING, NOT_GRADABLE, STATUSES, TIMED_OUT, TIMEOUT, internal_reason
 from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
     write_json_data, write_text
 from massspring.reference import package
@@ -38,7 +39,7 @@ from massspring.grader.sandbox.launch import Framework, Limits, _set_parent_deat
 from massspring.reference.contract import FILES
 from massspring.grader.worker.submission import Submission
 
-RESULTS, FEEDBACK, GRADEBOOK = "results.json", "feedback.md", "gradebook.csv"
+RESULTS, FEEDBACK, GRADEBOOK = gradebook.RESULTS, "feedback.md", gradebook.NAME
 PARENT_MARGIN = 120.0  # seconds past --timeout before a stuck grading process is killed
 
 
@@ -55,6 +56,7 @@ class BatchOptions:
     progress: bool | None = None  # None: a bar on a terminal, a line per submission otherwise
     public_scenes: Path | None = None  # scenes identical to one of these are not hidden
     cluster: str | None = None  # a dask.distributed scheduler's address: grade there (grader.cluster)
+    roster: Path | None = None  # roster.csv: who should have submitted (default: OUTDIR/roster.csv if any)
 
 
 class _Terminated(BaseException):
@@ -66,16 +68,6 @@ def public_digests(folder) -> set[str]:
     if folder is None or not Path(folder).is_dir():
         return set()
     return {hashlib.sha256(Path(p).read_bytes()).hexdigest() for p in find_scenes(folder)}
-
-
-def grading_digest(scenes) -> str:
-    """A fingerprint of what a grade depends on besides the submission: the scenes and weights."""
-    from massspring.grader.report.results import load_weights
-    from massspring.grader.runner import find_scenes
-    h = hashlib.sha256(json.dumps(load_weights(), sort_keys=True).encode())
-    for path in find_scenes(scenes):
-        h.update(os.path.relpath(path, scenes).encode() + b"\0" + Path(path).read_bytes())
-    return h.hexdigest()
 
 
 def load_runs(scenes, public_scenes):
@@ -98,7 +90,7 @@ class _Context:
     private_roots: list
     work_root: Path
     main_pid: int = 0
-    grading: str = ""  # grading_digest of the scenes
+    grading: dict = field(default_factory=dict)  # regrade.fingerprint of the scenes, weights and grader
 
 
 def _outcome_incidents(report) -> list[tuple[str, str]]:
@@ -132,7 +124,7 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
     from massspring.grader.sandbox.remote import RemoteEvaluator, RemoteSubmission
     from massspring.grader.runner import grade
 
-    started = time.monotonic()
+    started, wall = time.monotonic(), time.time()  # wall: when, for the class report's time-out clusters
     digest = digest or archive.content_digest(entry)
     stage_dir = Path(tempfile.mkdtemp(prefix="stage-", dir=ctx.work_root / "stage"))
     try:
@@ -142,7 +134,7 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
             reason = str(exc)
             data = not_gradable_gradescope(reason)
             data["extra_data"] = {"status": NOT_GRADABLE, "reason": reason, "digest": digest,
-                                  "grading": ctx.grading}
+                                  "grading": ctx.grading, "started": wall, "finished": time.time()}
             return (gradebook.make_row(entry.id, {}, NOT_GRADABLE, reason, time.monotonic() - started),
                     data, not_gradable_markdown(entry.id, reason))
         session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
@@ -159,7 +151,8 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
         report.submission = entry.id
         status, reason = gradebook.status_of(session.incidents + _outcome_incidents(report))
         data = to_gradescope(report)
-        data["extra_data"] = {"status": status, "reason": reason, "digest": digest, "grading": ctx.grading}
+        data["extra_data"] = {"status": status, "reason": reason, "digest": digest, "grading": ctx.grading,
+                              "started": wall, "finished": time.time()}
         scores = {c: report.component_score(c)[0] for c in COMPONENT_NAMES}
         return (gradebook.make_row(entry.id, scores, status, reason, time.monotonic() - started),
                 data, render_markdown(report, status, reason))
@@ -191,18 +184,6 @@ def _child(entry, slot, conn, ctx) -> None:
 
 
 # -- the class -------------------------------------------------------------------------
-def _finished(entry: archive.Entry, rows: dict, outdir: Path, grading: str) -> bool:
-    """Graded before, from the same bytes, with the same scenes and weights."""
-    row = rows.get(entry.id)
-    if row is None or row.get("status") in REGRADED:
-        return False
-    try:
-        extra = json.loads((outdir / entry.id / RESULTS).read_text()).get("extra_data", {})
-    except (OSError, ValueError, AttributeError):
-        return False
-    return extra.get("digest") == archive.content_digest(entry) and extra.get("grading") == grading
-
-
 class _Progress:
     def __init__(self, total: int, enabled: bool | None):
         self.counts = {s: 0 for s in STATUSES}
@@ -232,7 +213,7 @@ class _Progress:
 
 def summary(rows: dict) -> str:
     """Score distribution, submissions per status, the slowest ones."""
-    totals = [float(r["total"]) for r in rows.values() if r["status"] not in (NOT_GRADABLE, ERROR)]
+    totals = [float(r["total"]) for r in rows.values() if r["status"] not in (NOT_GRADABLE, ERROR, MISSING)]
     lines = [f"{len(rows)} submissions"]
     if totals:
         lines.append(f"score: mean {statistics.mean(totals):.1f}, median {statistics.median(totals):.1f}, "
@@ -261,18 +242,25 @@ def run_batch(options: BatchOptions) -> int:
     unknown = [i for i in options.only if i not in ids]
     if unknown:
         raise ValueError(f"--only {', '.join(unknown)}: no such submission in {options.submissions}")
+    roster = _roster(options, ids)
     options.outdir.mkdir(parents=True, exist_ok=True)
     book = options.outdir / GRADEBOOK
     rows = {sid: row for sid, row in gradebook.read(book).items() if sid in ids}
+    plan = regrade.plan(entries, rows, options.outdir, options.scenes)
     if options.only:
         todo = [e for e in entries if e.id in options.only]
     else:
-        grading = grading_digest(options.scenes)
-        todo = [e for e in entries if options.force or not _finished(e, rows, options.outdir, grading)]
+        todo = [e for e in entries if options.force or plan.reasons[e.id]]
+        for line in plan.describe():
+            print(line, file=sys.stderr)
     skipped = len(entries) - len(todo)
     if skipped and not options.only:
         print(f"{skipped} submission(s) already graded in {options.outdir} (--force grades them again)",
               file=sys.stderr)
+    regrade.record(options.outdir, plan)
+    if roster is not None:
+        rosters.write_roster(roster, options.outdir / rosters.NAME)
+        rows.update({sid: gradebook.missing_row(sid) for sid in roster.students if sid not in ids})
     gradebook.write(book, rows)
     if todo:
         try:
@@ -282,6 +270,8 @@ def run_batch(options: BatchOptions) -> int:
                   "run the same command again to grade the rest", file=sys.stderr)
             raise
     print(summary(rows))
+    class_report.write(options.outdir, roster)
+    print(f"class report: {options.outdir / class_report.HTML}")
     errors = sorted(sid for sid, r in rows.items() if r["status"] == ERROR)
     if errors:
         print(f"error: {len(errors)} submission(s) were not graded because the grader itself failed "
@@ -289,6 +279,18 @@ def run_batch(options: BatchOptions) -> int:
               "Run the same command again to grade them.", file=sys.stderr)
         return EXIT_GRADER_ERROR
     return 0
+
+
+def _roster(options: BatchOptions, ids: set):
+    """The roster (--roster, or the copy kept in OUTDIR); submissions not on it are named."""
+    path = options.roster or options.outdir / rosters.NAME
+    if options.roster is None and not path.is_file():
+        return None
+    roster = rosters.read_roster(path)
+    unknown = sorted(ids - set(roster.students))
+    if unknown:
+        print(f"warning: {len(unknown)} submission(s) not on the roster {path}: {', '.join(unknown)}", file=sys.stderr)
+    return roster
 
 
 def _grade_all(todo: list, rows: dict, options: BatchOptions) -> None:
@@ -299,12 +301,12 @@ def _grade_all(todo: list, rows: dict, options: BatchOptions) -> None:
         raise ValueError(f"{options.scenes}: no test scenes (test*.xml) found")
     if options.cluster:
         from massspring.grader.instructor.cluster import schedule
-        _collect(schedule(todo, runs, options, grading_digest(options.scenes)), rows, options, len(todo))
+        _collect(schedule(todo, runs, options, regrade.fingerprint(options.scenes)), rows, options, len(todo))
         return
     work_root, framework = make_work_root()
     try:
         ctx = _Context(runs, framework, options, private_roots(options, work_root), work_root, os.getpid(),
-                       grading_digest(options.scenes))
+                       regrade.fingerprint(options.scenes))
         _collect(_schedule(todo, max(1, options.jobs), ctx), rows, options, len(todo))
     finally:
         remove_tree(str(work_root))

@@ -1,4 +1,4 @@
-"""``massspring batch``, ``massspring handout``, ``massspring gradescope``: the instructor tools.
+"""``massspring batch``, ``report``, ``export``, ``handout``, ``gradescope``: the instructor tools.
 
 Registered through reference.cli.COMMAND_MODULES; a student handout leaves this module out,
 so its ``massspring`` has ``simulate`` and ``grade`` only. The work is imported when a
@@ -40,7 +40,36 @@ def add_parsers(sub) -> None:
     p.add_argument("--cluster", metavar="ADDRESS",
                    help="grade on the dask.distributed cluster whose scheduler is at ADDRESS (e.g. tcp://host:8786; "
                         "needs the extra: pip install \".[cluster]\"); --jobs is then ignored")
+    p.add_argument("--roster", metavar="ROSTER.csv",
+                   help="the class list (columns id and, optionally, name and email): a 'missing' row for each "
+                        "student without a submission, submissions not on it named; kept as OUTDIR/roster.csv")
     p.set_defaults(run=run_batch)
+
+    r = sub.add_parser(
+        "report", help="write the class report of a batch's output folder",
+        description="Write OUTDIR/class-report.html and OUTDIR/class-report.md from OUTDIR/gradebook.csv and each "
+                    "OUTDIR/<id>/results.json (batch writes them too): score distributions, the failing checks ranked "
+                    "by how many students fail them with their diagnoses, students grouped by identical mistakes, "
+                    "status counts, the slowest submissions, time-outs that cluster in time, and the roster's "
+                    "missing and unknown students.")
+    r.add_argument("outdir", metavar="OUTDIR", help="a batch's output folder")
+    r.add_argument("--roster", metavar="ROSTER.csv", help="the class list (default: OUTDIR/roster.csv if there is one)")
+    r.set_defaults(run=run_report)
+
+    e = sub.add_parser(
+        "export", help="write the grades in a course system's import layout",
+        description="Write the gradebook of OUTDIR as a CSV file to import: canvas (Canvas's Gradebook import: "
+                    "Student, ID, SIS User ID, SIS Login ID, Section, the assignment, and a Points Possible row), "
+                    "moodle (Moodle's CSV grade import: ID number, Email address, Full name, the assignment) or csv "
+                    "(id, name, email, total, a column per part, status, reason). Missing students and error rows "
+                    "get no grade, not a zero.")
+    e.add_argument("outdir", metavar="OUTDIR", help="a batch's output folder")
+    e.add_argument("--format", required=True, choices=("canvas", "moodle", "csv"), help="the layout")
+    e.add_argument("-o", "--output", metavar="FILE", help="where to write (default: OUTDIR/grades-FORMAT.csv)")
+    e.add_argument("--roster", metavar="ROSTER.csv", help="names and emails (default: OUTDIR/roster.csv if any)")
+    e.add_argument("--assignment", default="Mass-spring milestone", metavar="NAME",
+                   help="the assignment's column name in Canvas or Moodle (default: %(default)s)")
+    e.set_defaults(run=run_export)
 
     c = sub.add_parser(
         "cluster-check", help="check a dask cluster's workers before a batch",
@@ -94,11 +123,56 @@ def run_batch(args) -> int:
                            scenes=_folder(args.scenes or str(public), "scenes"), jobs=args.jobs,
                            timeout=args.timeout, memory_mb=args.memory, force=args.force, only=tuple(args.only),
                            progress=False if args.no_progress else None,
-                           public_scenes=public if public.is_dir() else None, cluster=args.cluster)
+                           public_scenes=public if public.is_dir() else None, cluster=args.cluster,
+                           roster=Path(args.roster).resolve() if args.roster else None)
     try:
         return batch(options)
     except ValueError as exc:
         raise SceneError(str(exc)) from None
+
+
+def _output_roster(outdir: Path, given):
+    from massspring.grader.instructor.roster import NAME, RosterError, read_roster
+    path = Path(given) if given else outdir / NAME
+    if given is None and not path.is_file():
+        return None
+    try:
+        return read_roster(path)
+    except RosterError as exc:
+        raise SceneError(str(exc)) from None
+
+
+def _batch_output(path) -> Path:
+    from massspring.grader.instructor.gradebook import NAME
+    outdir = _folder(path, "batch output")
+    if not (outdir / NAME).is_file():
+        raise SceneError(f"{outdir}: no {NAME} (is it the -o folder of a massspring batch?)")
+    return outdir
+
+
+def run_report(args) -> int:
+    from massspring.grader.instructor import class_report
+
+    outdir = _batch_output(args.outdir)
+    report = class_report.write(outdir, _output_roster(outdir, args.roster))
+    print(f"class report of {len(report.students)} students: {outdir / class_report.HTML} "
+          f"and {outdir / class_report.MARKDOWN}")
+    return 0
+
+
+def run_export(args) -> int:
+    from massspring.grader.instructor.export import export
+    from massspring.grader.report.render import write_text
+
+    outdir = _batch_output(args.outdir)
+    done = export(outdir, args.format, _output_roster(outdir, args.roster), assignment=args.assignment)
+    out = Path(args.output) if args.output else outdir / f"grades-{args.format}.csv"
+    write_text(done.text, out)
+    if done.left_out:
+        print(f"left out {len(done.left_out)} submission(s) not on the roster (the import would not find them): "
+              f"{', '.join(done.left_out)}", file=sys.stderr)
+    print(f"{done.rows} rows written to {out} ({args.format})")
+    return 0
 
 
 def run_cluster_check(args) -> int:

@@ -1,7 +1,8 @@
 """The gradebook: one CSV row per submission, rewritten atomically after each one finishes.
 
 Columns: id, total, one per component, status, seconds, reason. ``status`` is one of
-STATUSES (massspring.grader.status says what each means); an ``error`` row has empty scores. ``reason`` says why in one line. Rows are
+STATUSES (massspring.grader.status says what each means); an ``error`` row (the grader failed) and a
+``missing`` row (on the roster, no submission) have empty scores. ``reason`` says why in one line. Rows are
 sorted by id, so an interrupted-and-resumed batch writes the same file as an uninterrupted one
 (apart from the seconds).
 """
@@ -14,7 +15,9 @@ from pathlib import Path
 from massspring.reference.atomic import atomic_write
 from massspring.reference.contract import COMPONENT_NAMES
 
-from massspring.grader.status import ERROR, GRADED, PRECEDENCE, STATUSES
+from massspring.grader.status import ERROR, GRADED, MISSING, PRECEDENCE, STATUSES
+NAME = "gradebook.csv"
+RESULTS = "results.json"  # OUTDIR/<id>/results.json, beside the gradebook
 COLUMNS = ("id", "total", *COMPONENT_NAMES, "status", "seconds", "reason")
 REASON_LIMIT = 300
 
@@ -36,13 +39,18 @@ def cell(text: str) -> str:
 
 
 def make_row(sid: str, scores: dict, status: str, reason: str, seconds: float) -> dict:
-    """A gradebook row; an ``error`` row (the grader failed) has no score at all, not a zero."""
-    graded = status != ERROR
+    """A gradebook row; an ``error`` row (the grader failed) and a ``missing`` one have no score at all, not a zero."""
+    graded = status not in (ERROR, MISSING)
     row = {"id": sid, "total": f"{sum(scores.values()):.2f}" if graded else "", "status": status,
            "seconds": f"{seconds:.1f}", "reason": cell(reason)}
     for c in COMPONENT_NAMES:
         row[c] = f"{scores.get(c, 0.0):.2f}" if graded else ""
     return row
+
+
+def missing_row(sid: str) -> dict:
+    """The row of a roster student without a submission: no score."""
+    return make_row(sid, {}, MISSING, "no submission", 0.0)
 
 
 def read(path) -> dict[str, dict]:

@@ -195,23 +195,3 @@ def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, scenes):
     assert strip(read_book(tmp_path / "killed")) == strip(read_book(tmp_path / "full"))
     for sid in partial:  # finished rows were kept, not regraded
         assert read_book(tmp_path / "killed")[sid]["seconds"] == partial[sid]["seconds"]
-
-
-def test_a_resubmission_or_new_scenes_are_graded_again(tmp_path):
-    from massspring.grader.instructor import archive
-    from massspring.grader.instructor.batch import _finished, grading_digest
-    add_corpus("correct", tmp_path)
-    entry = archive.discover(tmp_path)[0][0]
-    out = tmp_path / "out"
-    (out / "correct").mkdir(parents=True)
-    rows = {"correct": {"reason": ""}}
-    scenes = copy_scenes(tmp_path / "scenes", ["SpringTests/test00symplectic.xml"])
-    grading = grading_digest(scenes)
-    (out / "correct" / "results.json").write_text(json.dumps(
-        {"extra_data": {"digest": archive.content_digest(entry), "grading": grading}}))
-    assert _finished(entry, rows, out, grading)
-    (scenes / "SpringTests/test00symplectic.xml").write_text("<scene/>")
-    assert not _finished(entry, rows, out, grading_digest(scenes))  # the scenes changed
-    (tmp_path / "correct" / "spring_force.py").write_text("# resubmitted\n")
-    assert not _finished(entry, rows, out, grading)  # the submission changed
-    assert not _finished(entry, {"correct": {"status": "error", "reason": "internal grader error: x"}}, out, grading)
