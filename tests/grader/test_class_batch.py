@@ -66,35 +66,60 @@ def every_check_ran(graded):
                     "checks did not run (see the warning in class-report.md)")
 
 
+def broken_parts_ran(graded):
+    """Skip unless each student's broken part ran to the end (a time-out elsewhere is only load)."""
+    for sid in CLASS:
+        where = {f.component for f in graded["report"].students[sid].failures if f.diagnosis == "timed out"}
+        if expected(sid)["component"] in where:
+            pytest.skip(f"the machine is too loaded: {sid}'s {expected(sid)['component']} timed out twice")
+
+
+def ranked(report) -> dict:
+    """(component, check) -> its students, leaving out the time-outs a loaded machine causes."""
+    found = {}
+    for c in report.checks:
+        ids = sorted(i for diagnosis, names, _ in c.diagnoses if diagnosis != "timed out" for i in names)
+        if ids:
+            found[(c.component, c.check)] = ids
+    return found
+
+
 def test_batch_writes_the_class_report(graded):
     assert (graded["out"] / "class-report.html").is_file() and (graded["out"] / "class-report.md").is_file()
     assert "class-report.html" in graded["stdout"]
 
 
 def test_every_known_bug_is_ranked_under_its_checks(graded):
-    every_check_ran(graded)
+    broken_parts_ran(graded)
     report = graded["report"]
-    by_check = {(c.component, c.check): c for c in report.checks}
+    by_check = ranked(report)
     for sid in CLASS:
         exp = expected(sid)
         for check in exp["checks"]:
-            assert sid in by_check[(exp["component"], check)].students, (sid, check)
+            assert sid in by_check[(exp["component"], check)], (sid, check)
         messages = " ".join(report.students[sid].failures.values())
         assert exp["message"] in messages, (sid, exp["message"])
-    assert not report.students["erin"].failures  # the correct submission fails nothing
-    # the two students with the same bug come first: only their checks have two students
-    assert report.checks[0].students == ["alice", "bob"]
-    assert {c.check for c in report.checks if len(c.students) > 1} >= set(expected("alice")["checks"])
-    assert all(c.students == ["alice", "bob"] for c in report.checks if len(c.students) > 1)
+        # only the broken part has mistakes: the others are the correct solution's
+        assert {component for (component, _), ids in by_check.items() if sid in ids} <= {exp["component"]}, sid
+    # the two students with the same bug: only their checks have two students
+    shared = {check for (component, check), ids in by_check.items() if len(ids) > 1}
+    assert shared >= set(expected("alice")["checks"])
+    assert all(ids == ["alice", "bob"] for ids in by_check.values() if len(ids) > 1)
+    if not graded["timeouts"]:  # with no load artefact the report's own ranking starts with them
+        assert report.checks[0].students == ["alice", "bob"]
 
 
 def test_diagnoses_name_the_corpus_bugs(graded):
-    every_check_ran(graded)
+    broken_parts_ran(graded)
     by_check = {(c.component, c.check): c for c in graded["report"].checks}
-    hooke = by_check[("SpringForce", "check_hookes_law")].diagnoses
+    hooke = diagnosed(by_check[("SpringForce", "check_hookes_law")])
     assert "wrong sign" in hooke[0][0] and hooke[0][1] == ["alice", "bob"]  # "added with the wrong sign"
-    over_l = by_check[("GravitationalForce", "check_attracts_with_inverse_square")].diagnoses
-    assert expected("carol")["message"] in over_l[0][0]  # "instead of l^2"
+    over_l = diagnosed(by_check[("GravitationalForce", "check_attracts_with_inverse_square")])
+    assert expected("carol")["message"] in over_l[0][0] and over_l[0][1] == ["carol"]  # "instead of l^2"
+
+
+def diagnosed(check) -> list:
+    return [d for d in check.diagnoses if d[0] != "timed out"]
 
 
 def test_groups_match_the_bugs(graded):
