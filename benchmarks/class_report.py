@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import random
+import resource
 import statistics
 import subprocess
 import sys
@@ -65,15 +66,17 @@ def main() -> int:
         report = class_report.build(out)
         print(f"in the process (class_report.write, best of 5): {inside:.3f} s   "
               f"[{'PASS' if inside < TARGET else 'MISS'}: target < {TARGET:g} s]")
-        walls = []
+        walls, cpus = [], []
         for _ in range(3):
-            started = time.perf_counter()
+            before, started = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter()
             subprocess.run([sys.executable, "-m", "massspring.reference.cli", "report", str(out)], check=True,
                            capture_output=True)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
             walls.append(time.perf_counter() - started)
-        wall = statistics.median(walls)
-        print(f"`massspring report OUT` as a whole process (median of 3): {wall:.3f} s   "
-              f"[{'PASS' if wall < TARGET else 'MISS'}: target < {TARGET:g} s]")
+            cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
+        wall, cpu = statistics.median(walls), statistics.median(cpus)
+        print(f"`massspring report OUT` as a whole process (median of 3): {wall:.3f} s wall, {cpu:.3f} s CPU "
+              f"(the wall time on an idle machine)   [{'PASS' if wall < TARGET else 'MISS'}: target < {TARGET:g} s]")
         print(f"report: {len(report.checks)} failing checks, {len(report.scenes)} failing scenes, "
               f"{len(report.groups)} groups; page {(out / class_report.HTML).stat().st_size / 1e3:.0f} kB")
     return 0
