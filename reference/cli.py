@@ -1,7 +1,8 @@
 """The ``massspring`` command: ``simulate`` here, the other subcommands from COMMAND_MODULES.
 
-A user's mistake (a bad scene, an unwritable output) ends with one clear message and exit
-status 2, never a traceback; a simulation that blows up ends with status 3.
+A user's mistake (a bad scene, an unwritable output, a run of more steps than --max-steps) ends
+with one clear message and exit status 2, never a traceback; a simulation whose state becomes
+non-finite ends with status 3 (with --stop-on-blowup, also one whose energy grows too much).
 """
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import importlib
 import os
 import sys
 
-from massspring.reference.scene_file import INTEGRATORS, SceneError
+from massspring.reference.scene_file import INTEGRATORS, MAX_STEPS, SceneError
 
 EXIT_USER_ERROR = 2
 EXIT_BLOW_UP = 3
@@ -33,6 +34,11 @@ def _simulate_parser(sub) -> None:
     p.add_argument("--every", type=int, default=1, metavar="K",
                    help="keep every K-th frame (and the last); .npz only, since .bin needs every frame")
     p.add_argument("--no-progress", action="store_true", help="never show a progress bar")
+    p.add_argument("--stop-on-blowup", action="store_true",
+                   help="stop (exit 3) as soon as the energy has grown more than 10 times its initial scale; "
+                        "by default that is a warning and the run goes on, only a non-finite state stops it")
+    p.add_argument("--max-steps", type=int, default=MAX_STEPS, metavar="N",
+                   help=f"refuse a run of more than N steps (default {MAX_STEPS:.0e}: a tiny dt is usually a typo)")
     p.set_defaults(run=_run_simulate)
 
 
@@ -47,7 +53,9 @@ def _run_simulate(args) -> int:
     spec = load_scene(args.scene)
     for warning in spec.warnings:
         print(f"warning: {warning}", file=sys.stderr)
-    settings = settings_for(spec, args.integrator, args.dt, args.duration)
+    if args.max_steps < 0:
+        raise SceneError(f"--max-steps {args.max_steps}: expected a whole number >= 0")
+    settings = settings_for(spec, args.integrator, args.dt, args.duration, max_steps=args.max_steps)
     if args.every < 1:
         raise SceneError(f"--every {args.every}: expected a whole number >= 1")
     writer = None
@@ -58,7 +66,8 @@ def _run_simulate(args) -> int:
         writer = open_writer(args.output, 2 * spec.num_particles)
     try:
         with progress_bar(settings.steps, enabled=not args.no_progress) as progress:
-            scene, result = simulate_spec(spec, settings, writer=writer, every=args.every, progress=progress)
+            scene, result = simulate_spec(spec, settings, writer=writer, every=args.every, progress=progress,
+                                          stop_on_blowup=args.stop_on_blowup)
     except (SimulationBlowUp, NewtonDidNotConverge) as exc:
         kept = f"; the {writer.written} finite frames before it are in {args.output}" if writer else ""
         print(f"error: {exc}{kept}", file=sys.stderr)

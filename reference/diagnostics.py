@@ -300,10 +300,11 @@ class Explainer:
         dt = self.dt
         if limit == 0.0:
             growth = 1.0 + (dt * mode.omega) ** 2
+            shown = f"{growth:.{3 + max(0, -math.floor(math.log10((dt * mode.omega) ** 2)))}g}"  # 1.002, never "1"
             safe = SAFETY * stability_limit("symplectic-euler", mode.omega, mode.gamma)
             return (f"explicit Euler is unstable for every time step on an undamped spring: each step multiplies the energy of "
                     f"the stiffest vibration ({mode.what}, omega = {mode.omega:.3g} rad/s) by 1 + (dt omega)^2 = "
-                    f"{growth:.3g}; try symplectic Euler with dt <= {safe:.2g}, or an implicit integrator")
+                    f"{shown}; try symplectic Euler with dt <= {safe:.2g}, or an implicit integrator")
         if dt > limit:
             return (f"the time step dt = {dt:g} is above the stability limit of about {limit:.2g} for {mode.what}; "
                     f"try dt <= {SAFETY * limit:.2g} or an implicit integrator")

@@ -43,6 +43,7 @@ ELEMENTS: dict[str, tuple[tuple[str, ...], dict[str, object]]] = {
     "backgroundcolor": (("r", "g", "b"), {}),
     "particlepath": (("i", "duration", "r", "g", "b"), {}),
 }
+MAX_STEPS = 10 ** 8  # a run of more steps is refused unless the caller allows it (massspring simulate --max-steps)
 TEXT_ATTRIBUTES = {("description", "text"), ("scenetag", "tag"), ("integrator", "type"), ("particle", "tag")}
 
 
@@ -106,7 +107,33 @@ class SceneSpec:
 
 
 def steps_for(duration: float, dt: float) -> int:
-    return int(math.ceil(duration / dt))
+    """ceil(duration / dt); a SceneError when that is not a number of steps any run could take."""
+    with np.errstate(all="ignore"):
+        ratio = float(duration) / float(dt) if dt else math.inf
+    if not math.isfinite(ratio) or ratio >= 2.0 ** 63:
+        raise SceneError(f"duration {duration!r} s with dt = {dt!r} s would take {ratio:.3g} steps; "
+                         f"no run can take that many (the cap is {MAX_STEPS:.0e} steps): use a larger dt")
+    return int(math.ceil(ratio))
+
+
+def check_step_count(path: str, duration: float, dt: float, max_steps: int = MAX_STEPS) -> int:
+    """The number of steps of a run, or a SceneError naming the cap when there are more than ``max_steps``."""
+    try:
+        steps = steps_for(duration, dt)
+    except SceneError as exc:
+        raise SceneError(f"{path}: {exc}") from None
+    if steps > max_steps:
+        raise SceneError(f"{path}: duration {duration!r} s with dt = {dt!r} s is {steps} steps, more than the "
+                         f"cap of {max_steps} steps; use a larger dt or a shorter duration "
+                         "(massspring simulate --max-steps N allows more)")
+    return steps
+
+
+def _parser_options() -> dict:
+    """Internal entities (``<!ENTITY dt "0.01">`` in the DOCTYPE) are expanded as any XML reader
+    does; external ones (SYSTEM "file:..." or a URL) are never fetched: they are undefined here,
+    so using one is a clear error. libxml2's entity amplification limit stops "billion laughs"."""
+    return dict(resolve_entities="internal", no_network=True, load_dtd=False, huge_tree=True)
 
 
 class _Collector:
@@ -148,7 +175,7 @@ class _Reader:
 
     def where(self, tag: str, index: int) -> str:
         if self._tree is None:  # parse again, keeping line numbers, only to report
-            self._tree = etree.fromstring(self.data, etree.XMLParser(resolve_entities=False, huge_tree=True))
+            self._tree = etree.fromstring(self.data, etree.XMLParser(**_parser_options()))
         elements = [e for e in self._tree if e.tag == tag]
         return f"{self.path}:{elements[index].sourceline}: <{tag}>"
 
@@ -236,7 +263,7 @@ def parse_scene(data: bytes, path: str = "<scene>") -> SceneSpec:
     if not data.strip():
         raise SceneError(f"{path}: the scene file is empty; expected XML with a <scene> root element")
     collector = _Collector()
-    parser = etree.XMLParser(target=collector, resolve_entities=False, no_network=True, huge_tree=True)
+    parser = etree.XMLParser(target=collector, **_parser_options())
     try:
         etree.fromstring(data, parser)
     except etree.XMLSyntaxError as exc:
@@ -292,6 +319,11 @@ def _read_settings(r: _Reader, spec: SceneSpec) -> None:
             raise r.fail("integrator", last, f"attribute 'dt' = {spec.dt} must be > 0 (it is the time step in seconds)")
     if r.single("maxsimfreq"):
         spec.max_sim_freq = r.scalar("maxsimfreq", "max")
+    if spec.duration is not None and spec.dt is not None:  # a step count no run can take (dt = 5e-324)
+        try:
+            steps_for(spec.duration, spec.dt)
+        except SceneError as exc:
+            raise r.fail("integrator", len(r.groups["integrator"]) - 1, f"attribute 'dt': {exc}") from None
 
 
 def _read_particles(r: _Reader, spec: SceneSpec) -> None:

@@ -1,8 +1,9 @@
 """Running a scene: the step loop, recording frames, scripts, progress, blow-up checks."""
 from __future__ import annotations
 
+import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
@@ -11,7 +12,7 @@ from massspring.reference.components import REFERENCE, Components, build_scene
 from massspring.reference.watch import BlowUpWatch
 from massspring.reference.implicit_euler import NewtonDidNotConverge
 from massspring.reference.scene import Scene
-from massspring.reference.scene_file import SceneError, SceneSpec, steps_for
+from massspring.reference.scene_file import MAX_STEPS, SceneError, SceneSpec, check_step_count, steps_for
 from massspring.reference.scripting import scene_rng, script_for
 
 INTEGRATOR_CLASSES = {"explicit-euler": "ExplicitEuler", "symplectic-euler": "SymplecticEuler",
@@ -19,8 +20,12 @@ INTEGRATOR_CLASSES = {"explicit-euler": "ExplicitEuler", "symplectic-euler": "Sy
 
 
 class SimulationBlowUp(RuntimeError):
-    """The state became non-finite or the energy grew too much; the message says when, where and
-    the likely cause (reference.watch, reference.diagnostics)."""
+    """The state became non-finite (or, with ``stop_on_blowup``, the energy grew too much); the
+    message says when, where and the likely cause (reference.watch, reference.diagnostics)."""
+
+
+def warn_on_stderr(message: str) -> None:
+    print(f"warning: {message}", file=sys.stderr, flush=True)
 
 
 @dataclass
@@ -35,8 +40,9 @@ class RunSettings:
 
 
 def settings_for(spec: SceneSpec, integrator: str | None = None, dt: float | None = None,
-                 duration: float | None = None) -> RunSettings:
-    """The scene's own settings, with command-line overrides; a clear error if any is missing."""
+                 duration: float | None = None, max_steps: int = MAX_STEPS) -> RunSettings:
+    """The scene's own settings, with command-line overrides; a clear error if any is missing,
+    or if the run would take more than ``max_steps`` steps."""
     integrator = integrator or spec.integrator
     dt = spec.dt if dt is None else dt
     duration = spec.duration if duration is None else duration
@@ -51,6 +57,7 @@ def settings_for(spec: SceneSpec, integrator: str | None = None, dt: float | Non
         raise SceneError(f"{spec.path}: dt = {dt} must be a finite number > 0")
     if not duration >= 0 or not np.isfinite(duration):
         raise SceneError(f"{spec.path}: duration = {duration} must be a finite number >= 0")
+    check_step_count(spec.path, float(duration), float(dt), max_steps)
     return RunSettings(integrator, float(dt), float(duration))
 
 
@@ -71,6 +78,7 @@ class RunResult:
     wall_time: float
     energy_start: tuple[float, float, float]
     energy_end: tuple[float, float, float]
+    warnings: list[str] = field(default_factory=list)  # the energy watch's (at most one)
 
     @property
     def relative_energy_drift(self) -> float:
@@ -92,15 +100,19 @@ def check_finite(scene: Scene, step: int, last_finite: int | None = None, watch:
 
 
 def run(scene: Scene, integrator, settings: RunSettings, writer=None, every: int = 1,
-        progress: Callable[[int], None] | None = None) -> RunResult:
-    """Step ``scene`` ``settings.steps`` times, writing recorded frames to ``writer``."""
+        progress: Callable[[int], None] | None = None, stop_on_blowup: bool = False,
+        warn: Callable[[str], None] | None = warn_on_stderr) -> RunResult:
+    """Step ``scene`` ``settings.steps`` times, writing recorded frames to ``writer``.
+
+    Only a non-finite state stops the run. A growing energy is said once through ``warn`` (and
+    kept in the result's ``warnings``) and the run goes on unchanged; ``stop_on_blowup`` stops
+    it there instead, with SimulationBlowUp."""
     steps, dt = settings.steps, settings.dt
     hook = script_for(scene.tag)
     rng = scene_rng(scene) if hook else None
     keep = set(recorded_steps(steps, every)) if writer is not None and every > 1 else None
-    timer = time.perf_counter()
     energy_start = scene.energies()
-    energy_cost = time.perf_counter() - timer  # the watch spends at most about 1% of the run on energies
+    warnings: list[str] = []
 
     checked = [0]  # the last step whose state was found finite
 
@@ -108,7 +120,11 @@ def run(scene: Scene, integrator, settings: RunSettings, writer=None, every: int
         check_finite(scene, n, checked[0], watch)
         grew = watch.after_finite(n, energies)  # the energy, where it is cheap; a checkpoint every 256 steps
         if grew:
-            raise SimulationBlowUp(grew)
+            if stop_on_blowup:
+                raise SimulationBlowUp(grew)
+            warnings.append(grew)
+            if warn is not None:
+                warn(grew)
         checked[0] = n
 
     def record(n: int) -> None:
@@ -118,7 +134,7 @@ def run(scene: Scene, integrator, settings: RunSettings, writer=None, every: int
 
     check_finite(scene, 0)
     watch = BlowUpWatch(scene, integrator, settings.integrator, dt, scripted=hook is not None,
-                        energies=energy_start, energy_cost=energy_cost)
+                        energies=energy_start, stop=stop_on_blowup)
     if writer is not None:
         record(0)
     started = time.perf_counter()
@@ -133,7 +149,7 @@ def run(scene: Scene, integrator, settings: RunSettings, writer=None, every: int
         energy_end = scene.energies()
     check(steps, energy_end)
     frames = 0 if writer is None else writer.written
-    return RunResult(steps, frames, wall, energy_start, energy_end)
+    return RunResult(steps, frames, wall, energy_start, energy_end, warnings)
 
 
 def _loop(scene, step, steps, dt, hook, rng, writer, keep, record, check, progress) -> None:

@@ -1,23 +1,22 @@
 """Watching a run for a blow-up, at no cost per step; the words come from ``reference.diagnostics``.
 
 :func:`reference.simulation.run` keeps a :class:`BlowUpWatch`. When the state stops being
-finite, or the total energy has grown by more than ``ENERGY_GROWTH`` times its initial scale
-(:func:`energy_scale`), the run stops with a :class:`~reference.simulation.SimulationBlowUp`
-whose message says at which step, on which particle, and the likely cause, e.g. "the time step
-dt = 0.01 is above the stability limit of about 0.002 for the spring on edge 3: k = 1e+06,
-m = 1; try dt <= 0.0018 or an implicit integrator"; a Newton failure of implicit Euler gets
-the step and the cause too.
+finite, the run stops with a :class:`~reference.simulation.SimulationBlowUp` whose message says
+at which step, on which particle, and the likely cause, e.g. "the time step dt = 0.01 is above
+the stability limit of about 0.002 for the spring on edge 3: k = 1e+06, m = 1; try dt <= 0.0018
+or an implicit integrator"; a Newton failure of implicit Euler gets the step and the cause too.
+When the total energy grows by more than ``ENERGY_GROWTH`` times its initial scale
+(:func:`energy_scale`) while the state is still finite, the watch says so once (the run goes
+on: a reference never changes a finite trajectory, the course tool runs such scenes to the
+end); only with ``stop_on_blowup`` does that stop the run.
 
 The watch looks only when the run checks anyway (every ``CHECKPOINT_EVERY`` steps and at
 recorded frames), keeping a copy of the state every ``CHECKPOINT_EVERY`` steps, so that a
 blow-up can be replayed step by step from there to find the exact step and the last finite
-state. The energy is the one a recorded frame has anyway; between recorded frames the watch
-evaluates it itself at a check only once ``ENERGY_BUDGET`` times the dearest evaluation's cost
-so far has passed (at first, the cost of the run's initial energies), so that it takes at most
-about 1% of a run (an energy costs about a step, but numpy's BLAS dot product of a large scene
-can take 20 ms on a busy machine). So which check catches a slow growth depends a little on
-timing (its explanation does not: a growth is replayed from the last checkpoint whose energy
-was checked); a non-finite state never slips through. A scene with a script is not replayed (the
+state. The energy is the one a recorded frame has anyway, or evaluated at every checkpoint
+(an energy costs about a step, so 1/256 of a run). Nothing depends on timing: the same scene
+gives the same checks, the same words and the same trajectory on any machine. After its one
+warning the watch stops evaluating energies. A scene with a script is not replayed (the
 script's random numbers would differ) and has no energy watch (a script may add energy on
 purpose). This module is small on purpose: every run imports it; the analysis
 (``reference.diagnostics``) is imported only when something went wrong.
@@ -26,14 +25,12 @@ from __future__ import annotations
 
 import copy
 import math
-import time
 from dataclasses import dataclass
 
 import numpy as np
 
-ENERGY_GROWTH = 10.0  # stop when E - E0 exceeds this many times the initial scale (energy_scale)
-CHECKPOINT_EVERY = 256  # steps between kept states; simulation.run checks at least this often
-ENERGY_BUDGET = 100.0  # between evaluations of its own, the watch lets 100 times the dearest one's cost pass
+ENERGY_GROWTH = 10.0  # warn (or stop) when E - E0 exceeds this many times the initial scale (energy_scale)
+CHECKPOINT_EVERY = 256  # steps between kept states and energy checks; simulation.run checks at least this often
 
 
 def energy_scale(scene, energies: tuple[float, float, float] | None = None) -> tuple[float, float]:
@@ -71,15 +68,15 @@ class BlowUpWatch:
     """What :func:`reference.simulation.run` consults to stop a blow-up and explain it.
 
     ``after_finite(n, energies)`` is called after the state of step n has been found finite:
-    it keeps a checkpoint every CHECKPOINT_EVERY steps and returns a message when the energy has
-    grown too much. ``explain_non_finite(step, last_finite)`` and ``explain_newton(...)`` give
+    it keeps a checkpoint every CHECKPOINT_EVERY steps and returns a message the first time the
+    energy has grown too much (never again after that). ``explain_non_finite(step, last_finite)`` and ``explain_newton(...)`` give
     the words for the other two ways a run fails.
     """
 
     def __init__(self, scene, integrator, name: str, dt: float, scripted: bool = False, energies=None,
-                 energy_cost: float = 0.0):
-        """``energies``: the run's initial (kinetic, potential, total), if it has them already, and
-        ``energy_cost`` the seconds they took (the first own evaluation waits ENERGY_BUDGET times that)."""
+                 stop: bool = False):
+        """``energies``: the run's initial (kinetic, potential, total), if it has them already;
+        ``stop``: the message about a growing energy stops the run (worded so) instead of a warning."""
         self.scene, self.integrator, self.name, self.dt = scene, integrator, name, float(dt)
         self.scripted = scripted
         self.energy_watch = not scripted
@@ -87,9 +84,8 @@ class BlowUpWatch:
         self._verified = self._checkpoint  # the last one whose energy was checked too
         self._explainer = None  # a diagnostics.Explainer, made on the first blow-up
         self.e0 = self.scale = None
+        self.stop = stop
         self._set_baseline(energies)
-        self._energy_cost = energy_cost  # seconds the dearest energy evaluation took
-        self._energy_due = time.perf_counter() + ENERGY_BUDGET * energy_cost  # from when the next may be made
 
     # --- the energy watch -------------------------------------------------------------------
 
@@ -100,15 +96,6 @@ class BlowUpWatch:
             self.e0 = e0
         if math.isfinite(scale) and scale > 0:
             self.scale = scale
-
-    def _energies(self) -> tuple[float, float, float]:
-        """The scene's energies, timed (see ENERGY_BUDGET)."""
-        started = time.perf_counter()
-        energies = self.scene.energies()
-        now = time.perf_counter()
-        self._energy_cost = max(self._energy_cost, now - started)  # the dearest so far: costs come in spikes
-        self._energy_due = now + ENERGY_BUDGET * self._energy_cost
-        return energies
 
     def _grown(self, x: np.ndarray, v: np.ndarray) -> bool:
         """Whether the energy at (x, v) is already far above the start (the run was blowing up)."""
@@ -121,17 +108,22 @@ class BlowUpWatch:
         return not (math.isfinite(total) and total - self.e0 <= ENERGY_GROWTH * self.scale)
 
     def after_finite(self, n: int, energies=None) -> str | None:
-        """A message if the energy grew too much by step n (whose state is finite); otherwise keep
+        """A message the first time the energy grew too much by step n (whose state is finite); keep
         a checkpoint if n is a multiple of CHECKPOINT_EVERY."""
         every = not n % CHECKPOINT_EVERY
         verified = False
-        if self.energy_watch and (energies is not None or (every and time.perf_counter() >= self._energy_due)):
+        if self.energy_watch and (energies is not None or every):
             if energies is None:
-                energies = self._energies()
+                with np.errstate(all="ignore"):
+                    energies = self.scene.energies()
             if self.scale is None:  # the run started with no energy at all: the first one seen sets the scale
                 self._set_baseline(energies)
             elif not (math.isfinite(energies[2]) and energies[2] - self.e0 <= ENERGY_GROWTH * self.scale):
-                return self._energy_message(n, energies[2])
+                self.energy_watch = False  # said once; the run goes on unless told to stop
+                message = self._energy_message(n, energies[2])
+                if every:
+                    self._checkpoint = (n, self.scene.x.copy(), self.scene.v.copy())
+                return message
             verified = True
         if every:
             self._checkpoint = (n, self.scene.x.copy(), self.scene.v.copy())
@@ -144,9 +136,12 @@ class BlowUpWatch:
         speed = np.hypot(scene.v[0::2], scene.v[1::2])
         p = int(np.argmax(np.where(np.isfinite(speed), speed, np.inf)))
         replay = self._replay(n, stop=False, start=self._verified)  # since the energy was last fine
-        return (f"{scene.spec.path}: the energy grew from {self.e0:.6g} to {total:.6g} by step {n}, more than "
-                f"{ENERGY_GROWTH:g} times its initial scale {self.scale:.3g}: the run is blowing up, stopped while "
-                f"the state is still finite (particle {p} is the fastest); "
+        factor = (total - self.e0) / self.scale
+        what = ("the run is blowing up, stopped while the state is still finite" if self.stop else
+                "the run may be blowing up; it goes on (the trajectory is not changed; --stop-on-blowup stops here)")
+        return (f"{scene.spec.path}: the energy grew from {self.e0:.6g} to {total:.6g} by step {n}, "
+                f"{factor:.4g} times its initial scale {self.scale:.3g} (the watch's threshold is {ENERGY_GROWTH:g}): "
+                f"{what} (particle {p} is the fastest); "
                 f"{self._cause(scene.x, scene.v, n, closest=replay.closest if replay else None)}")
 
     # --- non-finite states ------------------------------------------------------------------

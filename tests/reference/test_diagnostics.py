@@ -27,7 +27,7 @@ def spec_with(*lines, integrator="symplectic-euler", dt=0.01, duration=1.0, path
 
 def blow_up(spec, **kwargs) -> str:
     with pytest.raises(SimulationBlowUp) as caught:
-        simulate_spec(spec, settings_for(spec), **kwargs)
+        simulate_spec(spec, settings_for(spec), stop_on_blowup=True, **kwargs)
     return str(caught.value)
 
 
@@ -167,8 +167,9 @@ def test_the_energy_watch_stops_a_finite_run_that_is_blowing_up():
                      integrator="explicit-euler", duration=100)
     message = blow_up(spec)
     assert message.startswith("boom.xml: the energy grew from 0.5 to ")
-    assert re.search(r"by step (256|512|768|1024), ", message)  # a check every 256 steps (the first, unless busy)
-    assert f"more than {ENERGY_GROWTH:g} times its initial scale 0.5" in message
+    assert "by step 256, " in message  # a check every 256 steps, the first one: nothing depends on timing
+    # E(256) / E0 = 1.01^256 = 12.77, so E - E0 is 11.77 times the scale E0 = 0.5
+    assert f"11.77 times its initial scale 0.5 (the watch's threshold is {ENERGY_GROWTH:g})" in message
     assert "explicit Euler is unstable for every time step" in message and "1 + (dt omega)^2 = 1.01" in message
 
 

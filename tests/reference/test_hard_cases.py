@@ -27,7 +27,8 @@ def scene_file(name):
 
 
 def run(spec, integrator=None, dt=None, duration=None):
-    return simulate_spec(spec, settings_for(spec, integrator, dt, duration))
+    # these diagnostics are the words of the early stop (massspring simulate --stop-on-blowup)
+    return simulate_spec(spec, settings_for(spec, integrator, dt, duration), stop_on_blowup=True)
 
 
 def test_every_hard_case_is_a_scene_file_not_a_test_scene():
