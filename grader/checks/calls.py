@@ -77,12 +77,17 @@ def call_add_gradient(force, component: str, x, v, m, grad=None, must_change: bo
         raise CheckFailed(f"{method} put {value} into grad at {dof_name(d)}, expected a finite "
                           "number. Look for a division by a zero length or 0/0 "
                           "(a typo such as x_i - x_i instead of x_i - x_j).")
-    if np.array_equal(grad, before) and (must_change or isinstance(returned, np.ndarray)):
-        how = ("returned a new array" if isinstance(returned, np.ndarray)
-               else "left grad unchanged although the force here is not zero")
-        raise CheckFailed(f"{method} {how}: it must add into the grad array it is given, in "
-                          "place (grad[...] += ...). Writing grad = grad + ... or returning an "
-                          "array does not change the caller's grad.")
+    if np.array_equal(grad, before):
+        # returning an array is fine (``return grad`` after adding in place, or the same object);
+        # only a NEW array that carries what grad should have got is the mistake
+        rebuilt = (isinstance(returned, np.ndarray) and returned is not grad and returned.shape == grad.shape
+                   and not np.array_equal(returned, before))
+        if rebuilt or must_change:
+            how = ("returned a new array and left grad unchanged" if rebuilt
+                   else "left grad unchanged although the force here is not zero")
+            raise CheckFailed(f"{method} {how}: it must add into the grad array it is given, in "
+                              "place (grad[...] += ...). Writing grad = grad + ... and returning the "
+                              "result does not change the caller's grad.")
     return grad
 
 
@@ -94,12 +99,13 @@ def close(observed, expected, scale: float, rtol: float) -> bool:
     return bool(np.max(np.abs(np.asarray(observed) - np.asarray(expected)), initial=0.0) <= rtol * scale)
 
 
-def diagnose(observed, alternatives: dict, scale: float, rtol: float = 1e-7) -> str:
-    """' It looks like <description>.' for the first known mistake that reproduces ``observed``."""
-    for description, value in alternatives.items():
-        if close(observed, value, scale, rtol):
-            return f" It looks like {description}."
-    return ""
+def diagnose(observed, alternatives: dict, scale: float, rtol: float = 1e-7, expected=None) -> str:
+    """' It looks like <description>.' for the known mistake that reproduces ``observed``, only when
+    the example tells it apart: no hint when two different mistakes give the same value here (with
+    l = 2, l0 = 1, k (l - l0) l equals k l), nor for a "mistake" that gives the ``expected`` value."""
+    found = [description for description, value in alternatives.items()
+             if close(observed, value, scale, rtol) and (expected is None or not close(value, expected, scale, rtol))]
+    return f" It looks like {found[0]}." if len(found) == 1 else ""
 
 
 __all__ = ["component_of", "make_force", "call_energy", "call_add_gradient",

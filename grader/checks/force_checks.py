@@ -18,7 +18,7 @@ from massspring.grader.checks.calls import (call_add_gradient, call_energy, clos
                      endpoint, make_force)
 from massspring.grader.checks.check_failed import CheckFailed
 from massspring.grader.checks.strategies import (EDGE_PAIRS, GRAVITY_ENERGY_CASES, SPRING_ENERGY_CASES, check_settings,
-                         fmt, pair_configs, placed_pairs)
+                         fmt, off_by, pair_configs, placed_pairs)
 
 RTOL = 1e-9  # identities that hold up to round-off
 FD_STEP = 6e-6  # central-difference step, times the spring length
@@ -38,10 +38,10 @@ def _with_edges(pick=lambda cfg: True):
 def _force_scale(component: str, cfg) -> float:
     """A typical force size: tolerances are relative to it so a zero force is not special."""
     if component == "SpringForce":
-        return cfg.k * cfg.l0
+        return cfg.k * cfg.reach
     if component == "GravitationalForce":
         return cfg.G * cfg.mass(cfg.i) * cfg.mass(cfg.j) / cfg.length ** 2
-    return cfg.b * (np.abs(cfg.v).max() + cfg.l0)
+    return cfg.b * (np.abs(cfg.v).max() + cfg.reach)
 
 
 def _params(component: str, cfg) -> str:
@@ -54,8 +54,8 @@ def _params(component: str, cfg) -> str:
 
 def _has_force(component: str, cfg) -> bool:
     if component == "SpringForce":
-        return abs(cfg.length - cfg.l0) > 1e-6 * cfg.l0
-    return component == "GravitationalForce" or bool(np.any(cfg.v))
+        return abs(cfg.length - cfg.l0) > 1e-6 * cfg.reach
+    return component == "GravitationalForce" or (cfg.b > 0 and bool(np.any(cfg.v)))
 
 
 def _force(cls, component, cfg, **overrides):
@@ -97,11 +97,11 @@ def check_gradient_matches_energy(cls, component=None):
             hint = diagnose(grad, {"the gradient and the energy have opposite signs": -fd,
                                    "the energy is twice the potential of your gradient": fd / 2,
                                    "the energy is half the potential of your gradient": 2 * fd,
-                                   "energy does not depend on the positions": 0 * fd}, scale)
+                                   "energy does not depend on the positions": 0 * fd}, scale, expected=fd)
             raise CheckFailed(
                 f"{comp}.add_gradient does not match the derivative of {comp}.energy: at "
                 f"{dof_name(d)} it added {fmt(grad[d])}, but central differences of energy give "
-                f"{fmt(fd[d])} ({cfg.describe()}; {_params(comp, cfg)}).{hint} add_gradient must add "
+                f"{fmt(fd[d])}{off_by(grad[d], fd[d])} ({cfg.describe()}; {_params(comp, cfg)}).{hint} add_gradient must add "
                 "d(energy)/dx, which is minus the force: check the formula and sign of both methods.")
     prop()
 
@@ -208,7 +208,7 @@ def check_hookes_law(cls, component=None):
     def prop(cfg):
         f, n, l, k = _force(cls, comp, cfg, b=0.0), cfg.unit, cfg.length, cfg.k
         want_i = -k * (l - cfg.l0) * n
-        scale = max(np.hypot(*want_i), k * cfg.l0)
+        scale = max(np.hypot(*want_i), k * cfg.reach)
         for p, sign in ((cfg.i, 1.0), (cfg.j, -1.0)):
             got, want = endpoint(f, p), sign * want_i
             if not close(got, want, scale, RTOL):
@@ -216,10 +216,10 @@ def check_hookes_law(cls, component=None):
                                       "the rest length is left out (k l instead of k (l - l0))": sign * -k * l * n,
                                       "n is not normalised (x_i - x_j used instead of (x_i - x_j) / l)": want * l,
                                       "the force is twice too large": 2 * want,
-                                      "the force is half what it should be": want / 2}, scale)
+                                      "the force is half what it should be": want / 2}, scale, expected=want)
                 raise CheckFailed(
                     f"{comp}.add_gradient gives particle {p} the force {fmt(got)}, expected "
-                    f"{'-' if sign > 0 else '+'}k (l - l0) n = {fmt(want)} ({cfg.describe()}; k = "
+                    f"{'-' if sign > 0 else '+'}k (l - l0) n = {fmt(want)}{off_by(got, want)} ({cfg.describe()}; k = "
                     f"{fmt(k)}, l0 = {fmt(cfg.l0)}).{hint} With n = (x_i - x_j) / l, grad gets "
                     "+k (l - l0) n at particle i and -k (l - l0) n at particle j.")
     prop()
@@ -251,10 +251,12 @@ def check_attracts_with_inverse_square(cls, component=None):
                                       "you divided by l instead of l^2": want * l,
                                       "you divided by l^3 (is n normalised?)": want / l,
                                       "m_i is used twice (m[2i] * m[2i+1] is m_i * m_i)": want * mi / mj,
-                                      "m_j is used twice": want * mj / mi}, size)
+                                      "m_j is used twice": want * mj / mi,
+                                      "m_j is left out (G m_i / l^2)": want / mj,
+                                      "m_i is left out (G m_j / l^2)": want / mi}, size, expected=want)
                 raise CheckFailed(
-                    f"{comp}.add_gradient gives particle {p} a force of size {fmt(np.hypot(*got))}, "
-                    f"expected G m_i m_j / l^2 = {fmt(size)} ({where}).{hint} The attraction grows "
+                    f"{comp}.add_gradient gives particle {p} the force {fmt(got)} of size {fmt(np.hypot(*got))}, "
+                    f"expected G m_i m_j / l^2 = {fmt(size)} along n, {fmt(want)}{off_by(got, want)} ({where}).{hint} The attraction grows "
                     "with both masses and falls off with the square of the distance.")
     prop()
 
@@ -265,8 +267,11 @@ def _energy_case(comp: str):
         cases = st.sampled_from(SPRING_ENERGY_CASES).flatmap(lambda c: st.tuples(
             placed_pairs(c[0], k=c[1], l0=c[2], b=0.7), st.just(c[3])))
         def alternatives(cfg, e):
+            l, k, l0 = cfg.length, cfg.k, cfg.l0
             return {"the factor 1/2 is missing": 2 * e, "the sign is wrong": -e,
-                    "the rest length is left out (1/2 k l^2)": 0.5 * cfg.k * cfg.length ** 2}
+                    "the rest length is left out (1/2 k l^2)": 0.5 * k * l ** 2,
+                    "the stretch is not squared (1/2 k (l - l0))": 0.5 * k * (l - l0),
+                    "k is left out": e / k}
         return cases, "1/2 k (l - l0)^2", alternatives
     if comp == "GravitationalForce":
         cases = st.sampled_from(GRAVITY_ENERGY_CASES).flatmap(lambda c: st.tuples(
@@ -277,7 +282,9 @@ def _energy_case(comp: str):
                     "the masses are left out": e / (mi * mj),
                     "you divided by l^2 instead of l": e / cfg.length,
                     "m_i is used twice (m[2i] * m[2i+1] is m_i * m_i)": e * mi / mj,
-                    "m_j is used twice": e * mj / mi}
+                    "m_j is used twice": e * mj / mi,
+                    "m_j is left out (-G m_i / l)": e / mj,
+                    "m_i is left out (-G m_j / l)": e / mi}
         return cases, "-G m_i m_j / l", alternatives
     return (pair_configs().map(lambda cfg: (cfg, 0.0)), "0 (drag has no potential)",
             lambda cfg, e: {})
@@ -296,9 +303,9 @@ def check_energy_value(cls, component=None):
         got = call_energy(make_force(cls, comp, cfg), comp, x, v, m)
         scale = max(abs(want), 1.0)
         if abs(got - want) > 1e-12 * scale:
-            hint = diagnose(got, alternatives(cfg, want), scale)
+            hint = diagnose(got, alternatives(cfg, want), scale, expected=want)
             raise CheckFailed(
-                f"{comp}.energy returned {fmt(got)}, expected {formula} = {fmt(want)} "
+                f"{comp}.energy returned {fmt(got)}, expected {formula} = {fmt(want)}{off_by(got, want)} "
                 f"({cfg.describe()}; {_params(comp, cfg)}).{hint}")
     prop()
 
@@ -318,17 +325,17 @@ def check_damping_dissipates(cls, component=None):
             want = np.zeros_like(v)
             want[2 * cfg.i:2 * cfg.i + 2] = -cfg.b * (n @ dv) * n
             want[2 * cfg.j:2 * cfg.j + 2] = cfg.b * (n @ dv) * n
-            scale = cfg.b * np.hypot(*dv) + RTOL * cfg.k * cfg.l0
+            scale = cfg.b * np.hypot(*dv) + RTOL * cfg.k * cfg.reach
             formula, what = "-b (n·(v_i - v_j)) n", "SpringForce.add_gradient's damping"
             fix = "the force on i is -b (n·(v_i - v_j)) n, so grad gets +b (n·(v_i - v_j)) n at i"
-            alternatives = {"b is left out": want / cfg.b, "there is no damping at all": 0 * want,
+            alternatives = {"b is left out": want / cfg.b if cfg.b else want, "there is no damping at all": 0 * want,
                             "the damping has the wrong sign": -want}
         else:
             f = _force(cls, comp, cfg)
             want, scale = -cfg.b * v, cfg.b * np.abs(v).max()
             formula, what = "-b v", f"{comp}.add_gradient"
             fix = "the force is -b v, so grad gets +b v"
-            alternatives = {"the sign is flipped": -want, "b is left out": -v,
+            alternatives = {"the sign is flipped": -want, "b is left out": -v if cfg.b else want,
                             "the velocity is divided by the mass": want / cfg.m,
                             "only the x entries are damped": want * np.tile([1.0, 0.0], len(v) // 2)}
         power = float(f @ v)
@@ -341,8 +348,9 @@ def check_damping_dissipates(cls, component=None):
             p = d // 2
             raise CheckFailed(
                 f"{what} gives particle {p} the damping force {fmt(endpoint(f, p))}, expected "
-                f"{formula} = {fmt(endpoint(want, p))} ({cfg.describe()}; {_params(comp, cfg)})."
-                f"{diagnose(f, alternatives, scale)} Damping: {fix}.")
+                f"{formula} = {fmt(endpoint(want, p))}{off_by(endpoint(f, p), endpoint(want, p))} "
+                f"({cfg.describe()}; {_params(comp, cfg)})."
+                f"{diagnose(f, alternatives, scale, expected=want)} Damping: {fix}.")
     prop()
 
 
@@ -356,10 +364,10 @@ def check_damping_along_spring_only(cls, component=None):
     @example(cfg=EDGE_PAIRS[0], a=1.0, c=0.0)
     def prop(cfg, a, c):
         perp = np.array([-cfg.unit[1], cfg.unit[0]])
-        cfg = cfg.with_velocity(cfg.i, a * cfg.l0 * perp).with_velocity(cfg.j, c * cfg.l0 * perp)
+        cfg = cfg.with_velocity(cfg.i, a * cfg.reach * perp).with_velocity(cfg.j, c * cfg.reach * perp)
         f = _damping_force(cls, cfg)
         dv = cfg.vel(cfg.i) - cfg.vel(cfg.j)
-        if np.abs(f).max() > RTOL * (cfg.b * np.hypot(*dv) + cfg.k * cfg.l0):
+        if np.abs(f).max() > RTOL * (cfg.b * np.hypot(*dv) + cfg.k * cfg.reach):
             raise CheckFailed(
                 f"{comp}.add_gradient damps motion at right angles to the spring: with v_i - v_j = "
                 f"{fmt(dv)} perpendicular to n = {fmt(cfg.unit)}, its damping force on particle "
@@ -378,10 +386,10 @@ def check_damping_uses_relative_velocity(cls, component=None):
     @given(cfg=pair_configs(), ux=unit, uy=unit)
     @example(cfg=EDGE_PAIRS[0], ux=0.0, uy=1.0)
     def prop(cfg, ux, uy):
-        u = cfg.l0 * np.array([ux, uy])
+        u = cfg.reach * np.array([ux, uy])
         moved = cfg.replace(v=cfg.v + np.tile(u, cfg.n_particles))
         f, g = _force(cls, comp, cfg), _force(cls, comp, moved)
-        scale = cfg.k * cfg.l0 + cfg.b * (np.abs(moved.v).max() + np.abs(cfg.v).max())
+        scale = cfg.k * cfg.reach + cfg.b * (np.abs(moved.v).max() + np.abs(cfg.v).max())
         if not close(f, g, scale, RTOL):
             raise CheckFailed(
                 f"{comp}.add_gradient depends on how fast the spring moves as a whole: adding the "
@@ -403,7 +411,7 @@ def check_drag_opposes_velocity(cls, component=None):
         f = _force(cls, comp, cfg)
         for p in range(cfg.n_particles):
             fp, vp = endpoint(f, p), cfg.vel(p)
-            if not vp.any():
+            if not vp.any() or cfg.b == 0:  # no drag there: checked to be zero by check_damping_dissipates
                 continue
             side = fp[0] * vp[1] - fp[1] * vp[0]
             if fp @ vp >= 0 or abs(side) > RTOL * np.hypot(*fp) * np.hypot(*vp):
@@ -433,7 +441,8 @@ def check_accumulates_gradient(cls, component=None):
             raise CheckFailed(
                 f"{comp}.add_gradient overwrites grad instead of adding to it: at {dof_name(d)} "
                 f"grad was {fmt(start[d])} before the call and should become "
-                f"{fmt(start[d] + alone[d])} (adding {fmt(alone[d])}), but it is {fmt(got[d])} "
+                f"{fmt(start[d] + alone[d])} (adding {fmt(alone[d])}), but it is {fmt(got[d])}"
+                f"{off_by(got[d], start[d] + alone[d])} "
                 f"({cfg.describe()}). Every force adds into the same grad: write "
                 "grad[...] += ..., not grad[...] = ....")
     prop()
@@ -494,7 +503,7 @@ def check_translation_invariance(cls, component=None):
     @given(cfg=pair_configs(), ox=offsets, oy=offsets)
     @example(cfg=EDGE_PAIRS[0], ox=3.0, oy=-2.0)
     def prop(cfg, ox, oy):
-        shift = cfg.l0 * np.array([ox, oy])
+        shift = cfg.reach * np.array([ox, oy])
         moved = cfg.replace(x=cfg.x + np.tile(shift, cfg.n_particles))
         f, g = _force(cls, comp, cfg), _force(cls, comp, moved)
         e = call_energy(make_force(cls, comp, cfg), comp, *cfg.copies())
@@ -507,7 +516,7 @@ def check_translation_invariance(cls, component=None):
                 f"{fmt(shift)} changes the force at {dof_name(d)} from {fmt(f[d])} to {fmt(g[d])} "
                 f"({cfg.describe()}; {_params(comp, cfg)}). Forces depend on the difference "
                 "x_i - x_j only, never on where the particles are.")
-        if abs(e - e2) > 1e-8 * (abs(e) + scale * cfg.l0):
+        if abs(e - e2) > 1e-8 * (abs(e) + scale * cfg.reach):
             raise CheckFailed(
                 f"{comp}.energy is not translation invariant: moving every particle by "
                 f"{fmt(shift)} changes it from {fmt(e)} to {fmt(e2)} ({cfg.describe()}; "

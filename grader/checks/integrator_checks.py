@@ -14,7 +14,8 @@ from hypothesis import example, given
 from massspring.grader.checks.calls import close, diagnose, dof_name, endpoint
 from massspring.grader.checks.check_failed import CheckFailed
 from massspring.grader.worker.check_scene import CheckScene
-from massspring.grader.checks.strategies import SystemConfig, check_settings, fmt, oscillator_configs, system_configs
+from massspring.grader.checks.strategies import (SystemConfig, check_settings, fmt, off_by, oscillator_configs,
+                                                 system_configs)
 
 WHO = "SymplecticEuler.step"
 RTOL = 1e-10
@@ -84,19 +85,19 @@ def check_matches_update_rule(cls, component=None):
                                     "the force has the wrong sign: F = -scene.grad_u()": v - dt * f / m,
                                     "dt is left out": v + f / m,
                                     "the mass is read as m[p] instead of m[2p]": v + dt * f / per_index_mass,
-                                    "the velocity is not updated": v}, v_scale)
+                                    "the velocity is not updated": v}, v_scale, expected=want_v)
             raise CheckFailed(
                 f"{WHO} gives particle {p} the new velocity {fmt(endpoint(got_v, p))}, expected "
-                f"v + dt F / m = {fmt(endpoint(want_v, p))} with F = -grad_u() = "
+                f"v + dt F / m = {fmt(endpoint(want_v, p))}{off_by(endpoint(got_v, p), endpoint(want_v, p))} with F = -grad_u() = "
                 f"{fmt(endpoint(f, p))} ({cfg.describe()}).{hint}")
         x_scale = np.abs(x).max() + dt * np.abs(want_v).max()
         if not close(got_x, want_x, x_scale, RTOL):
             p = _worst(got_x, want_x) // 2
             hint = diagnose(got_x, {"x moves with the old velocity (explicit Euler)": x + dt * v,
-                                    "x is not updated": x}, x_scale)
+                                    "x is not updated": x}, x_scale, expected=want_x)
             raise CheckFailed(
                 f"{WHO} moves particle {p} to {fmt(endpoint(got_x, p))}, expected x + dt v' = "
-                f"{fmt(endpoint(want_x, p))} with the new velocity v' = {fmt(endpoint(want_v, p))} "
+                f"{fmt(endpoint(want_x, p))}{off_by(endpoint(got_x, p), endpoint(want_x, p))} with the new velocity v' = {fmt(endpoint(want_v, p))} "
                 f"({cfg.describe()}).{hint}")
     prop()
 

@@ -5,9 +5,10 @@ drawn as a factor of the rest length l0; masses are log-uniform within a ratio o
 velocities are bounded by l0 per second. Drawn values shrink towards simple ones (factor 1,
 angle 0, mass 1) so a failure message shows an easy example.
 
-Cases random draws almost never hit (axis-aligned springs, l exactly l0, endpoints given
-as (larger, smaller) index, zero velocity, far from the origin) are fixed examples in
-``EDGE_PAIRS``. Coincident particles (l = 0) are never generated: the direction
+Boundary values the contract allows (rest length 0, b = 0, zero velocity, fixed particles)
+are drawn on purpose in about one example in six; cases random draws almost never hit
+(axis-aligned springs, l exactly l0, endpoints given as (larger, smaller) index, far from the
+origin) are fixed examples in ``EDGE_PAIRS``. Coincident particles (l = 0) are never generated: the direction
 n = (x_i - x_j) / l is undefined there, so the contract says nothing about it.
 """
 from __future__ import annotations
@@ -24,7 +25,7 @@ LENGTHS = (0.1, 10.0)  # rest length l0 [m], also the lattice spacing
 MASSES = (0.1, 100.0)  # [kg], ratio 1e3
 STIFFNESS = (0.1, 1e3)  # k [N/m]
 DAMPING = (0.01, 10.0)  # b [N s/m]
-GRAVITY = (0.01, 100.0)  # G [N m^2/kg^2]
+GRAVITY = (1e-5, 1e5)  # G [N m^2/kg^2]: the course's scenes use 1.2e-4 (sun-earth) to 100
 STRETCH = (0.5, 2.0)  # l / l0
 
 
@@ -63,11 +64,24 @@ def log_uniform(lo: float, hi: float):
     return st.floats(math.log(lo), math.log(hi)).map(math.exp)
 
 
+def _number(c) -> str:
+    """The shortest text that reads back as the same float (repr), without a trailing ".0"."""
+    text = repr(float(c))
+    return text[:-2] if text.endswith(".0") else text
+
+
 def fmt(value) -> str:
-    """A number or small vector in 6 significant digits: ``1.5`` or ``(0.3, 0)``."""
+    """A number or small vector with every digit that matters: ``1.5``, ``(0.30000000000000004, 0)``,
+    so a float32 result never prints the same as the expected value."""
     if np.ndim(value) == 0:
-        return f"{float(value):.6g}"
-    return "(" + ", ".join(f"{float(c):.6g}" for c in np.ravel(value)) + ")"
+        return _number(value)
+    return "(" + ", ".join(_number(c) for c in np.ravel(value)) + ")"
+
+
+def off_by(got, want) -> str:
+    """' (off by 1.2e-07)': the size of the difference, shown beside got and expected."""
+    difference = float(np.max(np.abs(np.asarray(got, dtype=float) - np.asarray(want, dtype=float)), initial=0.0))
+    return f" (off by {difference:.3g})"
 
 
 @dataclass(frozen=True, repr=False)
@@ -100,6 +114,11 @@ class PairConfig:
     @property
     def length(self) -> float:
         return float(np.hypot(*(self.pos(self.i) - self.pos(self.j))))
+
+    @property
+    def reach(self) -> float:
+        """A length scale that is never zero (l0 may be): tolerances and drawn offsets use it."""
+        return max(self.l0, self.length)
 
     @property
     def unit(self) -> np.ndarray:
@@ -155,12 +174,20 @@ def _lattice(rng, n: int, spacing: float) -> np.ndarray:
     return (spacing * (grid + 0.3 * rng.uniform(-1, 1, (n, 2)))).ravel()
 
 
+def _rarely(draw) -> bool:
+    """True for about one example in six; shrinks to False (the common case)."""
+    return draw(st.integers(0, 5)) == 5
+
+
 @st.composite
 def pair_configs(draw, n_min: int = 2, n_max: int = 4, stretch=STRETCH, moving: bool = True):
     """A pair (i, j) among 2..4 particles, |x_i - x_j| = factor * l0 with factor in ``stretch``.
 
     What the pair's force depends on is drawn by hypothesis (so it shrinks); the bystander
     particles come from a numpy generator seeded by one drawn integer, which keeps drawing fast.
+    The boundaries the contract allows are drawn too, each in about one example in six: a rest
+    length of zero (with the default ``stretch``; the length is then the drawn scale times the
+    factor), no damping (b = 0), everything at rest (zero velocity).
     """
     n = draw(st.integers(n_min, n_max))
     i = draw(st.integers(0, n - 1))
@@ -175,28 +202,34 @@ def pair_configs(draw, n_min: int = 2, n_max: int = 4, stretch=STRETCH, moving: 
         l0 = float(np.hypot(*(x[2 * i:2 * i + 2] - x[2 * j:2 * j + 2])))
     masses = _log_uniform_np(rng, *MASSES, n)
     masses[i], masses[j] = draw(_MASS), draw(_MASS)
+    moving = moving and not _rarely(draw)
     v = l0 * rng.uniform(-1, 1, 2 * n) if moving else np.zeros(2 * n)
     if moving:
         for d in (2 * i, 2 * i + 1, 2 * j, 2 * j + 1):
             v[d] = l0 * draw(UNIT)
-    return PairConfig(x=x, v=v, m=np.repeat(masses, 2), i=i, j=j, k=draw(_K), l0=l0, b=draw(_B),
-                      G=draw(_G))
+    if stretch == STRETCH and _rarely(draw):
+        l0 = 0.0  # a zero-rest-length spring: the force is -k l n
+    b = 0.0 if _rarely(draw) else draw(_B)
+    return PairConfig(x=x, v=v, m=np.repeat(masses, 2), i=i, j=j, k=draw(_K), l0=l0, b=b, G=draw(_G))
 
 
-# Fixed examples every pair check also runs (see the module docstring).
+# Fixed examples every pair check also runs (see the module docstring). Their numbers are chosen
+# so that the known mistakes the checks name give different values (no l = 2 with l0 = 1, where
+# k (l - l0) l equals k l; no mass equal to the length or to 1 / the other mass): a hint names
+# the mistake only where the example tells it apart (calls.diagnose).
 EDGE_PAIRS = (
     # along the x axis, stretched, one particle at rest
-    PairConfig(x=_flat([(0, 0), (2, 0)]), v=_flat([(0.5, -1), (0, 0)]), m=_flat([(2, 2), (5, 5)]),
+    PairConfig(x=_flat([(0, 0), (3, 0)]), v=_flat([(0.5, -1), (0, 0)]), m=_flat([(2, 2), (5, 5)]),
                i=0, j=1, k=3.0, l0=1.0, b=0.5, G=2.0),
     # along the y axis, compressed, endpoints given larger index first, a bystander particle
-    PairConfig(x=_flat([(0, 0), (1, 1), (0, -0.5)]), v=_flat([(0, 1), (0, 0), (0.25, 0)]),
-               m=_flat([(1, 1), (3, 3), (0.5, 0.5)]), i=2, j=0, k=10.0, l0=1.0, b=2.0, G=0.3),
+    PairConfig(x=_flat([(0, 0), (1, 1), (0, -0.6)]), v=_flat([(0, 1), (0, 0), (0.25, 0)]),
+               m=_flat([(3, 3), (3, 3), (0.5, 0.5)]), i=2, j=0, k=10.0, l0=1.0, b=2.0, G=0.3),
     # exactly at rest length (3-4-5), nothing moving
-    PairConfig(x=_flat([(3, 4), (0, 0)]), v=np.zeros(4), m=_flat([(4, 4), (1, 1)]),
+    PairConfig(x=_flat([(3, 4), (0, 0)]), v=np.zeros(4), m=_flat([(4, 4), (3, 3)]),
                i=0, j=1, k=2.0, l0=5.0, b=1.0, G=1.0),
     # mass ratio 1e3, small scale, far from the origin
     PairConfig(x=_flat([(0, 0), (100, 50), (100.06, 50.08)]), v=_flat([(0, 0), (0.01, 0), (0, -0.02)]),
-               m=_flat([(1, 1), (0.1, 0.1), (100, 100)]), i=1, j=2, k=500.0, l0=0.2, b=0.05, G=5.0),
+               m=_flat([(1, 1), (0.2, 0.2), (200, 200)]), i=1, j=2, k=500.0, l0=0.25, b=0.05, G=5.0),
 )
 
 
@@ -208,9 +241,9 @@ SPRING_ENERGY_CASES = (  # (dx, k, l0, expected 1/2 k (l - l0)^2)
     ((5.0, -12.0), 1.0, 3.0, 50.0),  # l = 13: 1/2 * 1 * 10^2
     ((-6.0, 8.0), 0.5, 10.0, 0.0),  # l = 10 = l0
 )
-GRAVITY_ENERGY_CASES = (  # (dx, G, m_i, m_j, expected -G m_i m_j / l)
-    ((3.0, 4.0), 2.0, 3.0, 5.0, -6.0),  # -2 * 15 / 5
-    ((0.0, -2.0), 1.0, 4.0, 0.5, -1.0),  # -1 * 2 / 2
+GRAVITY_ENERGY_CASES = (  # (dx, G, m_i, m_j, expected -G m_i m_j / l); no mass equals l, 1 / l or the other's inverse
+    ((3.0, 4.0), 2.0, 3.0, 7.0, -8.4),  # -2 * 21 / 5
+    ((0.0, -2.0), 1.0, 3.0, 0.5, -0.75),  # -1 * 1.5 / 2
     ((8.0, 6.0), 10.0, 2.0, 7.0, -14.0),  # -10 * 14 / 10
     ((-1.0, 0.0), 0.5, 10.0, 3.0, -15.0),  # -0.5 * 30 / 1
 )
@@ -268,11 +301,13 @@ def system_configs(draw, fixed: bool = False, drag: bool = True, moving: bool = 
     rng = np.random.default_rng(draw(_SEEDS))
     x = _lattice(rng, n, scale)
     springs = []
+    zero_rest = _rarely(draw)  # one spring of the chain with rest length 0
     for p in range(n - 1):  # a chain 0-1-2-3, each spring stretched or compressed
         length = float(np.hypot(*(x[2 * p:2 * p + 2] - x[2 * p + 2:2 * p + 4])))
         k = float(_log_uniform_np(rng, *STIFFNESS, 1)[0])
-        springs.append((p, p + 1, k, length / rng.uniform(*STRETCH)))
+        springs.append((p, p + 1, k, 0.0 if zero_rest and p == 0 else length / rng.uniform(*STRETCH)))
     masses = _log_uniform_np(rng, *MASSES, n)
+    moving = moving and not _rarely(draw)
     v = scale * rng.uniform(-1, 1, 2 * n) if moving else np.zeros(2 * n)
     is_fixed = np.zeros(n, dtype=bool)
     if fixed:  # at least one fixed and one free particle
@@ -282,7 +317,7 @@ def system_configs(draw, fixed: bool = False, drag: bool = True, moving: bool = 
         g += g >= f
         is_fixed[f], is_fixed[g] = True, False
     return SystemConfig(x=x, v=v, m=np.repeat(masses, 2), fixed=is_fixed, springs=tuple(springs),
-                        drag=draw(log_uniform(0.01, 1.0)) if drag else 0.0,
+                        drag=draw(log_uniform(0.01, 1.0)) if drag and not _rarely(draw) else 0.0,
                         dt=draw(log_uniform(1e-3, 1e-1)))
 
 
