@@ -16,7 +16,14 @@ def add_parsers(sub) -> None:
                                    "Exit status 0 once grading is done (whatever the score; see --fail-under), 2 for a usage error.")
     p.add_argument("submission", nargs="?", help="submission folder (default: student_template/)")
     p.add_argument("--reference", action="store_true", help="grade the reference implementation itself")
-    p.add_argument("--scenes", metavar="DIR", help="folder of test scenes (default: assets/)")
+    p.add_argument("--scenes", metavar="DIR", action="append",
+                   help="folder of scenes: every .xml in it is graded; give it several times to add folders "
+                        "(public plus hidden; default: assets/)")
+    p.add_argument("--cpu-limit", type=float, default=None, metavar="S",
+                   help="CPU seconds the student's code may use per property check (default 10; scene checks "
+                        "get it scaled by their steps); machine load does not count")
+    p.add_argument("--wall-limit", type=float, default=None, metavar="S",
+                   help="wall-clock backstop per property check against sleeping or blocking code (default 300)")
     p.add_argument("--hidden", action="store_true", help="treat the scenes as hidden (Gradescope visibility)")
     p.add_argument("--json", metavar="OUT.json", help="also write Gradescope's results.json")
     p.add_argument("--verbose", "-v", action="store_true", help="list passing checks too")
@@ -35,9 +42,17 @@ def run_grade(args) -> int:
 
     from massspring.grader.oracle.stored import stored_only
 
-    scenes = args.scenes or str(package.assets())
-    if not os.path.isdir(scenes):
-        raise SceneError(f"{scenes}: no such folder of scenes")
+    from massspring.grader.runner import PROPERTY_LIMIT
+    from massspring.grader.checks.guard import TimeLimit
+
+    folders = args.scenes or [str(package.assets())]
+    for scenes in folders:
+        if not os.path.isdir(scenes):
+            raise SceneError(f"{scenes}: no such folder of scenes")
+    cpu = PROPERTY_LIMIT.cpu if args.cpu_limit is None else args.cpu_limit
+    wall = PROPERTY_LIMIT.wall if args.wall_limit is None else args.wall_limit
+    if not (cpu > 0 and wall > 0):
+        raise SceneError("--cpu-limit and --wall-limit must be > 0 seconds")
     if args.reference and stored_only():
         raise SceneError("--reference: this build has no reference solution to grade (it grades against stored data)")
     if args.reference:
@@ -47,10 +62,13 @@ def run_grade(args) -> int:
         if not os.path.isdir(folder):
             raise SceneError(f"{folder}: no such submission folder (expected a folder with the four .py files)")
         submission = load_submission(folder)
-    runs, problems = reference_runs(scenes)
+    runs, problems = reference_runs(folders)
+    for problem in problems:  # loudly: a scene the instructor meant to grade is not graded
+        print(f"warning: {problem}", file=sys.stderr)
     if not runs:
-        raise SceneError(f"{scenes}: no test scenes (test*.xml) found")
-    report = grade(submission, runs, hidden=args.hidden, free_run=not args.no_free_run)
+        raise SceneError(f"{', '.join(folders)}: no gradable scenes (.xml) found")
+    report = grade(submission, runs, hidden=args.hidden, free_run=not args.no_free_run,
+                   limit=TimeLimit(cpu, wall))
     report.notes[:0] = problems
     if args.json:
         write_json(report, args.json)

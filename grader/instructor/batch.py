@@ -7,7 +7,9 @@ and runs the same checks as ``massspring grade`` against it; it writes OUTDIR/<i
 and feedback.md atomically and hands its gradebook row back. The main process rewrites
 OUTDIR/gradebook.csv atomically after every row, so killing the batch loses no finished
 result, and running the same command again grades only what is missing (``--force``: all;
-``--only ID``: that one). Scenes not byte-identical to a public (bundled) scene are hidden:
+``--only ID``: that one) and what the wall-clock backstop stopped (the machine's doing, not the
+submission's: its row says so, and it is graded again). Time limits are CPU time (``timeout``
+per submission, PROPERTY_LIMIT per check), so machine load changes no grade. Scenes not byte-identical to a public (bundled) scene are hidden:
 their feedback never shows a reference state.
 """
 from __future__ import annotations
@@ -29,7 +31,7 @@ from massspring.reference.contract import COMPONENT_NAMES
 
 from massspring.grader.instructor import archive
 from massspring.grader.instructor import gradebook
-from massspring.grader.checks.guard import SubmissionProcessError
+from massspring.grader.checks.guard import WALL, WALL_CLOCK_MARK, SubmissionProcessError, TimeLimit
 from massspring.grader.status import TIMED_OUT
 from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
     write_json_data, write_text
@@ -48,13 +50,25 @@ class BatchOptions:
     outdir: Path
     scenes: Path
     jobs: int = field(default_factory=lambda: os.cpu_count() or 1)
-    timeout: float = 300.0
+    timeout: float = 300.0  # CPU seconds per submission (its sandboxed workers together)
     memory_mb: int = 1024
     force: bool = False
     only: tuple[str, ...] = ()
     progress: bool | None = None  # None: a bar on a terminal, a line per submission otherwise
     public_scenes: Path | None = None  # scenes identical to one of these are not hidden
     cluster: str | None = None  # a dask.distributed scheduler's address: grade there (grader.cluster)
+    more_scenes: tuple[Path, ...] = ()  # further folders of scenes, graded besides ``scenes`` (--scenes again)
+    wall_timeout: float | None = None  # wall-clock backstop per submission (None: remote.wall_backstop(timeout))
+    check_limit: TimeLimit | None = None  # per property check (None: runner.PROPERTY_LIMIT)
+
+    @property
+    def scene_folders(self) -> list[Path]:
+        return [Path(self.scenes), *map(Path, self.more_scenes)]
+
+    @property
+    def wall_budget(self) -> float:
+        from massspring.grader.sandbox.remote import wall_backstop
+        return wall_backstop(self.timeout) if self.wall_timeout is None else self.wall_timeout
 
 
 class _Terminated(BaseException):
@@ -69,12 +83,14 @@ def public_digests(folder) -> set[str]:
 
 
 def grading_digest(scenes) -> str:
-    """A fingerprint of what a grade depends on besides the submission: the scenes and weights."""
+    """A fingerprint of what a grade depends on besides the submission: the scenes (one folder or
+    several) and weights."""
     from massspring.grader.report.results import load_weights
     from massspring.grader.runner import find_scenes
     h = hashlib.sha256(json.dumps(load_weights(), sort_keys=True).encode())
-    for path in find_scenes(scenes):
-        h.update(os.path.relpath(path, scenes).encode() + b"\0" + Path(path).read_bytes())
+    for folder in ([scenes] if isinstance(scenes, (str, os.PathLike)) else scenes):
+        for path in find_scenes(folder):
+            h.update(os.path.relpath(path, folder).encode() + b"\0" + Path(path).read_bytes())
     return h.hexdigest()
 
 
@@ -103,8 +119,15 @@ def _outcome_incidents(report) -> list[tuple[str, str]]:
     found = []
     for r in report.results:
         if r.outcome.status == TIMED_OUT and not r.outcome.message.startswith("not run"):
-            found.append(("timeout", f"{r.component}: {r.name} did not finish in time"))
+            which = (f"ran past its {WALL_CLOCK_MARK} (the next run grades it again)" if r.outcome.timeout == WALL
+                     else "used up its CPU time limit")
+            found.append(("timeout", f"{r.component}: {r.name} {which}"))
     return found
+
+
+def _by_wall_clock_first(incidents) -> list[tuple[str, str]]:
+    """Wall-clock time-outs first, so that the row's reason carries the mark that regrades it."""
+    return sorted(incidents, key=lambda i: WALL_CLOCK_MARK not in i[1])
 
 
 def grade_entry(entry: archive.Entry, slot: int, ctx: _Context) -> dict:
@@ -145,17 +168,18 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
                     data, not_gradable_markdown(entry.id, reason))
         session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
                                    budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
-                                   parent_dir=ctx.work_root)
+                                   parent_dir=ctx.work_root, wall_budget=ctx.options.wall_budget)
         try:
             try:
                 submission = session.start()
             except SubmissionProcessError as exc:
                 submission = Submission(folder=folder, errors={c: exc.message for c in FILES})
-            report = grade(submission, ctx.runs, free_run=False, evaluator=RemoteEvaluator(session))
+            report = grade(submission, ctx.runs, free_run=False, evaluator=RemoteEvaluator(session),
+                           limit=ctx.options.check_limit, cpu_clock=session.cpu_clock)
         finally:
             session.close()
         report.submission = entry.id
-        status, reason = gradebook.status_of(session.incidents + _outcome_incidents(report))
+        status, reason = gradebook.status_of(_by_wall_clock_first(session.incidents + _outcome_incidents(report)))
         data = to_gradescope(report)
         data["extra_data"] = {"status": status, "reason": reason, "digest": digest, "grading": ctx.grading}
         scores = {c: report.component_score(c)[0] for c in COMPONENT_NAMES}
@@ -194,6 +218,8 @@ def _finished(entry: archive.Entry, rows: dict, outdir: Path, grading: str) -> b
     row = rows.get(entry.id)
     if row is None or row.get("reason", "").startswith("internal grader error"):
         return False
+    if row.get("status") == gradebook.TIMEOUT and WALL_CLOCK_MARK in row.get("reason", ""):
+        return False  # stopped by the machine's load or a sleep, not by its CPU time: grade it again
     try:
         extra = json.loads((outdir / entry.id / RESULTS).read_text()).get("extra_data", {})
     except (OSError, ValueError, AttributeError):
@@ -265,7 +291,7 @@ def run_batch(options: BatchOptions) -> int:
     if options.only:
         todo = [e for e in entries if e.id in options.only]
     else:
-        grading = grading_digest(options.scenes)
+        grading = grading_digest(options.scene_folders)
         todo = [e for e in entries if options.force or not _finished(e, rows, options.outdir, grading)]
     skipped = len(entries) - len(todo)
     if skipped and not options.only:
@@ -284,19 +310,19 @@ def run_batch(options: BatchOptions) -> int:
 
 
 def _grade_all(todo: list, rows: dict, options: BatchOptions) -> None:
-    runs, problems = load_runs(options.scenes, options.public_scenes)
+    runs, problems = load_runs(options.scene_folders, options.public_scenes)
     for problem in problems:
         print(f"warning: {problem}", file=sys.stderr)
     if not runs:
-        raise ValueError(f"{options.scenes}: no test scenes (test*.xml) found")
+        raise ValueError(f"{', '.join(map(str, options.scene_folders))}: no gradable scenes (.xml) found")
     if options.cluster:
         from massspring.grader.instructor.cluster import schedule
-        _collect(schedule(todo, runs, options, grading_digest(options.scenes)), rows, options, len(todo))
+        _collect(schedule(todo, runs, options, grading_digest(options.scene_folders)), rows, options, len(todo))
         return
     work_root, framework = make_work_root()
     try:
         ctx = _Context(runs, framework, options, private_roots(options, work_root), work_root, os.getpid(),
-                       grading_digest(options.scenes))
+                       grading_digest(options.scene_folders))
         _collect(_schedule(todo, max(1, options.jobs), ctx), rows, options, len(todo))
     finally:
         remove_tree(str(work_root))
@@ -332,7 +358,7 @@ def make_work_root() -> tuple[Path, Framework]:
 
 def private_roots(options: BatchOptions, work_root: Path) -> list[str]:
     """Folders no submission may read: the grader, the class, the outputs, the scenes, the work root."""
-    private = [package.root(), options.submissions, options.outdir, options.scenes, work_root]
+    private = [package.root(), options.submissions, options.outdir, *options.scene_folders, work_root]
     return [str(Path(p).resolve()) for p in private]
 
 
@@ -354,7 +380,7 @@ def _schedule(todo: list, jobs: int, ctx: _Context):
     pending = list(todo)
     running = {}  # sentinel -> (entry, conn, process, slot, started)
     free = list(range(jobs))
-    limit = ctx.options.timeout + PARENT_MARGIN
+    limit = ctx.options.wall_budget + PARENT_MARGIN
     try:
         while pending or running:
             while pending and free:
@@ -380,7 +406,8 @@ def _schedule(todo: list, jobs: int, ctx: _Context):
                 if stuck and row is None:
                     process.kill()
                     row = gradebook.make_row(entry.id, {}, gradebook.TIMEOUT,
-                                             f"grading did not finish within {limit:g} s", now - started)
+                                             f"grading did not finish within the {WALL_CLOCK_MARK} of {limit:g} s; "
+                                             "the next run grades it again", now - started)
                 process.join(5)
                 reader.close()
                 del running[sentinel]

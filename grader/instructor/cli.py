@@ -26,11 +26,21 @@ def add_parsers(sub) -> None:
                     "scene are hidden: their feedback never shows a reference state.")
     p.add_argument("submissions", metavar="SUBMISSIONS", help="folder of submissions (folders and/or .zip files)")
     p.add_argument("-o", "--output", metavar="OUTDIR", required=True, help="where the gradebook and feedback go")
-    p.add_argument("--scenes", metavar="DIR", help="folder of test scenes, public and hidden (default: assets/)")
+    p.add_argument("--scenes", metavar="DIR", action="append",
+                   help="folder of scenes: every .xml in it is graded; give it several times to add folders "
+                        "(public plus hidden; default: assets/)")
     p.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1, metavar="N",
                    help="submissions graded at once (default: the number of cores, %(default)s here)")
     p.add_argument("--timeout", type=float, default=300.0, metavar="S",
-                   help="wall-clock seconds per submission (default: %(default)g); its CPU time is limited too")
+                   help="CPU seconds per submission, its sandboxed processes together (default: %(default)g); "
+                        "machine load does not count")
+    p.add_argument("--wall-timeout", type=float, default=None, metavar="S",
+                   help="wall-clock backstop per submission against sleeping or blocking code (default: "
+                        "4 x --timeout, at least --timeout + 600); a row it ends is graded again by the next run")
+    p.add_argument("--cpu-limit", type=float, default=None, metavar="S",
+                   help="CPU seconds per property check (default 10; scene checks get it scaled by their steps)")
+    p.add_argument("--wall-limit", type=float, default=None, metavar="S",
+                   help="wall-clock backstop per property check (default 300)")
     p.add_argument("--memory", type=int, default=1024, metavar="MB",
                    help="address-space limit of a submission's process in MB (default: %(default)s)")
     p.add_argument("--force", action="store_true", help="grade again submissions already in the gradebook")
@@ -86,12 +96,22 @@ def _folder(path, what: str) -> Path:
 def run_batch(args) -> int:
     from massspring.grader.instructor.batch import BatchOptions, run_batch as batch
 
+    from massspring.grader.checks.guard import TimeLimit
+    from massspring.grader.runner import PROPERTY_LIMIT
+
     if args.jobs < 1 or args.timeout <= 0 or args.memory < 64:
         raise SceneError("--jobs must be >= 1, --timeout > 0 and --memory >= 64")
+    if any(t is not None and not t > 0 for t in (args.wall_timeout, args.cpu_limit, args.wall_limit)):
+        raise SceneError("--wall-timeout, --cpu-limit and --wall-limit must be > 0 seconds")
     public = Path(str(package.assets()))
+    folders = [_folder(f, "scenes") for f in (args.scenes or [str(public)])]
+    check_limit = None
+    if args.cpu_limit is not None or args.wall_limit is not None:
+        check_limit = TimeLimit(args.cpu_limit or PROPERTY_LIMIT.cpu, args.wall_limit or PROPERTY_LIMIT.wall)
     options = BatchOptions(submissions=_folder(args.submissions, "submissions"),
                            outdir=Path(args.output).resolve(),
-                           scenes=_folder(args.scenes or str(public), "scenes"), jobs=args.jobs,
+                           scenes=folders[0], more_scenes=tuple(folders[1:]), wall_timeout=args.wall_timeout,
+                           check_limit=check_limit, jobs=args.jobs,
                            timeout=args.timeout, memory_mb=args.memory, force=args.force, only=tuple(args.only),
                            progress=False if args.no_progress else None,
                            public_scenes=public if public.is_dir() else None, cluster=args.cluster)

@@ -13,6 +13,7 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import sys
 import tempfile
 from pathlib import Path
 
@@ -119,9 +120,9 @@ def copy_grader(dest: Path, leave_out=INSTRUCTOR_ONLY) -> None:
 
 def store_scenes(scenes: Path, dest: Path) -> int:
     """Copy the folder of scenes to ``dest`` and write each test scene's stored reference data."""
-    from massspring.reference.scene_file import load_scene
+    from massspring.reference.scene_file import SceneError
 
-    from massspring.grader.runner import find_scenes
+    from massspring.grader.runner import find_scenes, graded_spec
     from massspring.grader.oracle.scene_checks import reference_run, scene_name
     from massspring.grader.oracle.stored import save_run
 
@@ -129,8 +130,12 @@ def store_scenes(scenes: Path, dest: Path) -> int:
                     dirs_exist_ok=True)
     count = 0
     for path in find_scenes(dest):
-        run = reference_run(scene_name(path, dest), load_scene(path))
-        save_run(run, path)
+        try:
+            spec = graded_spec(path)
+        except SceneError as exc:  # the grader skips it too (and says so): no stored data
+            print(f"warning: not graded, no stored data: {exc}", file=sys.stderr)
+            continue
+        save_run(reference_run(scene_name(path, dest), spec), path)
         count += 1
     return count
 

@@ -12,6 +12,12 @@ ending, hanging past its budget or sending garbage becomes guard.SubmissionProce
 crashed or timed-out check, after which the component's other checks are not run), and the
 worker is restarted for the next component. Each incident (integrity, out-of-memory,
 timeout, crashed) is recorded for the gradebook's status column.
+
+Time is CPU time: the submission's ``budget`` is CPU seconds of its workers together (each
+worker's RLIMIT_CPU is what is left of it), and ``cpu_clock`` (the grader's own CPU time plus
+its worker's, read from /proc) is what the per-check limits of guard.guarded measure. Only a
+generous wall-clock backstop (``wall_budget``) guards against a worker that sleeps or blocks;
+a submission stopped by it is marked (guard.WALL_CLOCK_MARK) so that the batch grades it again.
 """
 from __future__ import annotations
 
@@ -28,7 +34,7 @@ import numpy as np
 
 from massspring.grader.worker.check_scene import CheckScene
 from massspring.grader.worker.evaluate import OFF_FRAME, RAISED, STATE, Failure
-from massspring.grader.checks.guard import StudentBaseException, SubmissionProcessError
+from massspring.grader.checks.guard import WALL_CLOCK_MARK, StudentBaseException, SubmissionProcessError
 from massspring.grader.worker.protocol import ProtocolError, pack, unpack_from
 from massspring.grader.sandbox.launch import Framework, Limits, UserLease, is_root, kill, prepare_work_dir, read_capped, remove_tree, spawn
 from massspring.grader.worker.submission import CappedText, Submission
@@ -43,6 +49,36 @@ MAX_STARTS = 12  # worker (re)starts per submission before the rest is not run
 
 class _Deadline(Exception):
     pass
+
+
+def wall_backstop(cpu_budget: float) -> float:
+    """The default wall-clock backstop for a CPU budget: room for a machine loaded several times over."""
+    return max(4.0 * cpu_budget, cpu_budget + 600.0)
+
+
+def process_tree_cpu(pid: int) -> float:
+    """CPU seconds (user + system, with reaped children's) of process ``pid`` and its descendants,
+    from /proc; 0 where /proc cannot be read (then only the wall-clock backstop applies)."""
+    total, stack, seen = 0, [pid], set()
+    while stack:
+        p = stack.pop()
+        if p in seen:
+            continue
+        seen.add(p)
+        try:
+            with open(f"/proc/{p}/stat", "rb") as f:
+                stat = f.read()
+            fields = stat[stat.rindex(b")") + 2:].split()
+            total += sum(int(t) for t in fields[11:15])  # utime, stime, cutime, cstime
+            for task in os.listdir(f"/proc/{p}/task"):
+                with open(f"/proc/{p}/task/{task}/children", "rb") as f:
+                    stack.extend(int(c) for c in f.read().split())
+        except (OSError, ValueError):
+            continue
+    return total / _CLOCK_TICKS
+
+
+_CLOCK_TICKS = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
 
 
 class _Pipe:
@@ -105,12 +141,18 @@ class RemoteSubmission:
     """One submission graded through a sandboxed worker (restarted when it fails)."""
 
     def __init__(self, folder, framework: Framework, limits: Limits | None = None, budget: float = 300.0,
-                 slot: int | None = None, private_roots=(), parent_dir=None):
+                 slot: int | None = None, private_roots=(), parent_dir=None, wall_budget: float | None = None):
+        """``budget``: CPU seconds for all of this submission's workers; ``wall_budget``: the wall-clock
+        backstop (default wall_backstop(budget))."""
         self.folder = Path(folder)
         self.framework = framework
         self.limits = limits or Limits()
         self.budget = budget
-        self.deadline = time.monotonic() + budget
+        self.wall_budget = wall_backstop(budget) if wall_budget is None else wall_budget
+        self.deadline = time.monotonic() + self.wall_budget
+        self.cpu_spent = 0.0  # CPU seconds of the workers that have ended
+        self._seen_cpu = 0.0  # the current worker's, as last read
+        self._cpu_limit = 0.0  # the current worker's RLIMIT_CPU
         # slot: None keeps the grader's own user (Python-level rules only); otherwise, as root,
         # the workers run as a user id leased for this submission alone
         self.lease = UserLease() if (slot is not None and is_root()) else None
@@ -164,11 +206,14 @@ class RemoteSubmission:
         while True:
             if self.out_of_budget or time.monotonic() >= self.deadline:
                 self._over_budget()
+            if self.cpu_spent >= self.budget:
+                self._over_budget(cpu=True)
             if self.starts >= MAX_STARTS:
                 raise SubmissionProcessError(CRASHED, f"not run: the submission's process ended {self.starts} times")
             self.starts += 1
             self.generation += 1
-            limits = Limits(**{**self.limits.__dict__, "cpu_seconds": max(1.0, self.deadline - time.monotonic()) + 2})
+            self._cpu_limit = max(1.0, self.budget - self.cpu_spent) + 2
+            limits = Limits(**{**self.limits.__dict__, "cpu_seconds": self._cpu_limit})
             self.worker = spawn(self.framework, self.work_dir, self.capture_dir, limits, self.uid)
             self.pipe = _Pipe(self.worker.from_worker, self.worker.to_worker)
             loading = None
@@ -248,7 +293,8 @@ class RemoteSubmission:
             except ValueError:
                 name = f"signal {sig}"
             if sig == signal.SIGXCPU:
-                return TIMEOUT, f"it used up its CPU time ({name})"
+                self._seen_cpu = max(self._seen_cpu, self._cpu_limit)  # reaped: /proc no longer says
+                return TIMEOUT, f"it used up its CPU time ({name}; what was left of the budget, {self._cpu_limit:g} s)"
             if memory or sig == signal.SIGKILL:
                 return OUT_OF_MEMORY, f"it was killed by {name}, probably for using too much memory " \
                                       f"(the limit is {self.limits.memory_mb} MB)"
@@ -257,16 +303,35 @@ class RemoteSubmission:
             return OUT_OF_MEMORY, f"it ran out of memory (the limit is {self.limits.memory_mb} MB)"
         return CRASHED, f"it exited with status {code}: os._exit, or exiting from native code or a thread"
 
+    def worker_cpu(self) -> float:
+        """CPU seconds the current worker (and anything it started) has used so far."""
+        if self.worker is None:
+            return 0.0
+        self._seen_cpu = max(self._seen_cpu, process_tree_cpu(self.worker.process.pid))  # 0 once reaped
+        return self._seen_cpu
+
+    def cpu_clock(self) -> float:
+        """CPU seconds of everything that runs this submission's checks: the grader's own process
+        and the workers, past and present (what guard.guarded's limits measure)."""
+        return time.process_time() + self.cpu_spent + self.worker_cpu()
+
     def _kill(self) -> None:
         if self.worker is not None:
+            self.cpu_spent += self.worker_cpu()
+            self._seen_cpu = 0.0
             kill(self.worker)
             self.worker = None
             self.pipe = None
 
-    def _over_budget(self):
+    def _over_budget(self, cpu: bool = False):
         self.out_of_budget = True
         self._kill()
-        reason = f"the submission used up its time budget of {self.budget:g} s"
+        if cpu:
+            reason = f"the submission used up its CPU time budget of {self.budget:g} s"
+        else:
+            reason = (f"the submission ran past the {WALL_CLOCK_MARK} of {self.wall_budget:g} s of real time "
+                      f"(having used {self.cpu_spent:.3g} s of its {self.budget:g} s CPU time budget): it sleeps "
+                      "or blocks, or the machine was overloaded; the next run grades it again")
         self.incident(TIMEOUT, reason)
         raise SubmissionProcessError(TIMED_OUT, f"not run: {reason}")
 

@@ -41,7 +41,8 @@ def test_the_handout_has_no_solution_source(handout):
         assert "student_class" in text and "def add_gradient" not in text and "def step" not in text
     assert not (handout / "grader" / "instructor").exists() and not (handout / "grader" / "sandbox").exists()
     assert json.loads((handout / "grader" / "mode.json").read_text()) == {"reference": "stored"}
-    assert len(list((handout / "assets").rglob("*.ref.npz"))) == len(list((handout / "assets").rglob("test*.xml")))
+    graded = [p for p in (handout / "assets").rglob("*.xml") if p.stem != "long_run"]  # 1e6 steps: over the grader's cap
+    assert len(list((handout / "assets").rglob("*.ref.npz"))) == len(graded)
 
 
 def grade_in_venv(python, handout, submission, tmp_path) -> dict:

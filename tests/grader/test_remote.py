@@ -66,7 +66,9 @@ def test_a_hung_call_is_timed_out_and_the_worker_restarted(framework, small_runs
                                    ("SpringForce", "DragDampingForce"))
     spring = [r for r in report.results if r.component == "SpringForce"]
     assert spring[0].outcome.status == TIMED_OUT and all(r.score == 0 for r in spring)
-    assert report.component_score("DragDampingForce") == (10.0, 10.0) and session.starts == 2
+    # each time-out kills the worker; after runner.STRIKES of them the component's other checks are not run
+    assert sum(r.outcome.status == TIMED_OUT and "not run" not in r.outcome.message for r in spring) == runner.STRIKES
+    assert report.component_score("DragDampingForce") == (10.0, 10.0) and session.starts == 1 + runner.STRIKES
 
 
 def test_the_time_budget_stops_everything(framework, small_runs):

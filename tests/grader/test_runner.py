@@ -9,7 +9,8 @@ import json
 import pytest
 
 from massspring.grader.status import NOT_IMPLEMENTED, TIMED_OUT
-from massspring.grader.runner import components_exercised, grade, reference_runs, reference_submission
+from massspring.grader import runner
+from massspring.grader.runner import STRIKES, components_exercised, grade, reference_runs, reference_submission
 from massspring.grader.worker.submission import load_submission
 from massspring.reference.contract import COMPONENT_NAMES
 from tests.conftest import SUBMISSIONS
@@ -20,8 +21,8 @@ REPO = SUBMISSIONS.parents[1]
 
 @pytest.fixture(scope="session")
 def all_runs():
-    runs, problems = reference_runs(REPO / "assets")
-    assert not problems
+    runs, problems = reference_runs(REPO / "assets")  # every .xml, the demos and hard cases too
+    assert len(problems) == 1 and "long_run.xml" in problems[0] and "more than the cap of 200000" in problems[0]
     return runs
 
 
@@ -106,7 +107,8 @@ def test_unloadable_file_scores_zero_for_its_component_only(runs, name):
     assert sum(g for g, _ in got.values()) == pytest.approx(100 - got[expected["component"]][1])
 
 
-def test_crashing_submissions_never_break_the_grader(runs):
+def test_crashing_submissions_never_break_the_grader(runs, monkeypatch):
+    monkeypatch.setattr(runner, "PROPERTY_LIMIT", 1.0)  # CPU seconds: the endless loop's two strikes
     short = [r for r in runs if r.steps <= 200][:4]
     for name in ("raises_in_method", "returns_nan", "endless_loop", "prints_megabytes"):
         expected = json.loads((SUBMISSIONS / name / "expected.json").read_text())
@@ -118,7 +120,9 @@ def test_crashing_submissions_never_break_the_grader(runs):
             assert max(len(r.outcome.output) for r in mine) < 10_000
         else:
             assert any(expected["message"] in r.outcome.message for r in mine if not r.outcome.passed), name
-        if name == "endless_loop":  # one time-out, then the component's other checks are skipped
-            assert sum(r.outcome.status == TIMED_OUT and "not run" not in r.outcome.message for r in mine) == 1
+        if name == "endless_loop":  # STRIKES time-outs, then the component's other checks are skipped
+            assert sum(r.outcome.status == TIMED_OUT and "not run" not in r.outcome.message for r in mine) == STRIKES
+            assert all("CPU time limit" in r.outcome.message for r in mine if r.outcome.status == TIMED_OUT
+                       and "not run" not in r.outcome.message)
         others = [r for r in report.results if r.component != expected["component"]]
         assert all(r.outcome.passed for r in others), name
