@@ -215,3 +215,27 @@ def test_a_resubmission_or_new_scenes_are_graded_again(tmp_path):
     (tmp_path / "correct" / "spring_force.py").write_text("# resubmitted\n")
     assert not _finished(entry, rows, out, grading)  # the submission changed
     assert not _finished(entry, {"correct": {"reason": "internal grader error: x"}}, out, grading)
+
+
+def test_a_row_ended_by_the_wall_clock_backstop_is_graded_again(tmp_path):
+    """CPU time-outs are the submission's doing and stay; the wall-clock backstop's are the
+    machine's (or a sleep's), so the next run grades such a row again."""
+    from massspring.grader.checks.guard import WALL_CLOCK_MARK
+    from massspring.grader.instructor import archive, gradebook
+    from massspring.grader.instructor.batch import RESULTS, _finished
+
+    klass = tmp_path / "class"
+    build_class(klass, adversarial=(), normal=("correct",))
+    entries, _ = archive.discover(klass)
+    entry = next(e for e in entries if e.id == "correct")
+    out = tmp_path / "out"
+    (out / entry.id).mkdir(parents=True)
+    (out / entry.id / RESULTS).write_text(json.dumps({"extra_data": {"digest": archive.content_digest(entry),
+                                                                     "grading": "G"}}))
+
+    def row(status, reason):
+        return {entry.id: gradebook.make_row(entry.id, {}, status, reason, 1.0)}
+    assert _finished(entry, row(gradebook.GRADED, ""), out, "G")
+    assert _finished(entry, row(gradebook.TIMEOUT, "SpringForce: check_hookes_law used up its CPU time limit"), out, "G")
+    assert not _finished(entry, row(gradebook.TIMEOUT, f"the submission ran past the {WALL_CLOCK_MARK} of 1200 s"),
+                         out, "G")

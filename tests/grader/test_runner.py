@@ -5,10 +5,11 @@ Scenes are the bundled ones with at most MAX_STEPS steps, so the suite stays qui
 cantilever and pendulum are graded in test_reference_scores_full_marks_on_every_scene.
 """
 import json
+import time
 
 import pytest
 
-from massspring.grader.status import NOT_IMPLEMENTED, TIMED_OUT
+from massspring.grader.status import NOT_IMPLEMENTED, PASSED, TIMED_OUT
 from massspring.grader import runner
 from massspring.grader.runner import STRIKES, components_exercised, grade, reference_runs, reference_submission
 from massspring.grader.worker.submission import load_submission
@@ -126,3 +127,46 @@ def test_crashing_submissions_never_break_the_grader(runs, monkeypatch):
                        and "not run" not in r.outcome.message)
         others = [r for r in report.results if r.component != expected["component"]]
         assert all(r.outcome.passed for r in others), name
+
+
+def test_time_limits_are_cpu_time_with_a_wall_clock_backstop():
+    from massspring.grader.checks.guard import CPU, WALL, TimeLimit, guarded
+
+    def spin():
+        while True:
+            pass
+
+    busy = guarded(spin, TimeLimit(cpu=0.5, wall=60.0))
+    assert busy.status == TIMED_OUT and busy.timeout == CPU and "CPU time limit of 0.5 s" in busy.message
+    asleep = guarded(lambda: time.sleep(60), TimeLimit(cpu=0.5, wall=1.0))  # sleeping uses no CPU time
+    assert asleep.status == TIMED_OUT and asleep.timeout == WALL and "wall-clock backstop of 1 s" in asleep.message
+    # a fake CPU clock that does not advance: only the wall clock can end the check
+    frozen = guarded(spin, TimeLimit(cpu=0.5, wall=1.0), cpu_clock=lambda: 0.0)
+    assert frozen.timeout == WALL
+
+
+def test_one_slow_check_does_not_cost_the_components_other_checks(monkeypatch):
+    from massspring.grader.checks.guard import TimeLimit
+
+    class Once:  # the first add_gradient call spins until its check's CPU time is up; later ones are fine
+        spun = False
+
+    class SlowFirstDrag:
+        def __init__(self, b):
+            self.b = b
+
+        def energy(self, x, v, m):
+            return 0.0
+
+        def add_gradient(self, x, v, m, grad):
+            if not Once.spun:
+                Once.spun = True
+                while True:
+                    pass
+            grad += self.b * v
+
+    submission = reference_submission()
+    submission.classes["DragDampingForce"] = SlowFirstDrag
+    report = grade(submission, [], free_run=False, components=("DragDampingForce",), limit=TimeLimit(0.5, 60.0))
+    statuses = [r.outcome.status for r in report.results]
+    assert statuses.count(TIMED_OUT) == 1 and statuses.count(PASSED) == len(statuses) - 1, statuses
