@@ -122,3 +122,45 @@ def test_printing_submission_passes_every_check(capsys):
     sub = load_submission(SUBMISSIONS / "prints_megabytes")
     assert failures(sub.classes["SpringForce"], "SpringForce") == {}
     assert len(capsys.readouterr().out) >= 5_000_000  # it did print; the runner truncates
+
+
+# --- the words of a failure: digits, hints, and what counts as "returned a new array" ---------
+
+def test_numbers_are_shown_with_every_digit_that_matters():
+    from massspring.grader.checks.strategies import fmt, off_by
+    import numpy as np
+    assert fmt((-0.2, 0.0)) == "(-0.2, 0)" and fmt(2.0) == "2"
+    assert fmt(np.float32(-0.2)) == "-0.20000000298023224"  # a float32 result no longer prints as -0.2
+    assert off_by((np.float32(-0.2), 0.0), (-0.2, 0.0)) == " (off by 2.98e-09)"
+
+
+def test_a_hint_is_given_only_where_the_example_tells_the_mistakes_apart():
+    from massspring.grader.checks.calls import diagnose
+    # l = 2, l0 = 1: k (l - l0) l and k l are both 2k, so a force of 2k names no mistake
+    k, l, l0 = 3.0, 2.0, 1.0
+    alternatives = {"n is not normalised": k * (l - l0) * l, "the rest length is left out": k * l}
+    assert diagnose(2 * k, alternatives, k) == ""
+    l = 3.0  # now they differ
+    alternatives = {"n is not normalised": k * (l - l0) * l, "the rest length is left out": k * l}
+    assert diagnose(k * l, alternatives, k) == " It looks like the rest length is left out."
+    assert diagnose(5.0, {"a mistake that gives the right value": 5.0}, 1.0, expected=5.0) == ""
+
+
+def test_returning_grad_after_adding_in_place_is_not_a_mistake():
+    import numpy as np
+    from massspring.grader.checks.calls import call_add_gradient
+    from massspring.grader.checks.check_failed import CheckFailed
+
+    class ReturnsGrad:  # adds nothing here (a zero force) and returns the array it was given
+        def add_gradient(self, x, v, m, grad):
+            grad += 0.0 * v
+            return grad
+
+    class ReturnsNew:
+        def add_gradient(self, x, v, m, grad):
+            return grad + v
+
+    x = v = m = np.ones(4)
+    assert np.array_equal(call_add_gradient(ReturnsGrad(), "DragDampingForce", x, np.zeros(4), m), np.zeros(4))
+    with pytest.raises(CheckFailed, match="returned a new array and left grad unchanged"):
+        call_add_gradient(ReturnsNew(), "DragDampingForce", x, v, m)
