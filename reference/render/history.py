@@ -55,7 +55,7 @@ def run_history(spec: SceneSpec, settings: RunSettings, keep_positions: bool = F
     blow_up = None
     try:
         run(scene, make_integrator(settings.integrator, components), settings, writer=writer, every=every,
-            progress=progress)
+            progress=progress, stop_on_blowup=True)  # a chart ends where the run blows up
     except SimulationBlowUp as exc:
         blow_up = str(exc)
     energies = np.array(writer.energies, dtype=np.float64).reshape(-1, 3)

@@ -102,7 +102,8 @@ def record(spec: SceneSpec, settings: RunSettings, times: np.ndarray, components
     sampler = _Sampler(scene, settings, times, interval)
     blow_up = None
     try:
-        run(scene, make_integrator(settings.integrator, components), settings, writer=sampler, progress=progress)
+        run(scene, make_integrator(settings.integrator, components), settings, writer=sampler, progress=progress,
+            stop_on_blowup=True)  # a movie ends where the run blows up
     except SimulationBlowUp as exc:
         blow_up = str(exc)
     n, p = spec.num_particles, len(sampler.trail_particles)
