@@ -6,10 +6,13 @@ private folder (grader.archive), starts its sandboxed worker (grader.remote, gra
 and runs the same checks as ``massspring grade`` against it; it writes OUTDIR/<id>/results.json
 and feedback.md atomically and hands its gradebook row back. The main process rewrites
 OUTDIR/gradebook.csv atomically after every row, so killing the batch loses no finished
-result, and running the same command again grades only what is missing or stale, and says why
-(grader.regrade; ``--force``: all; ``--only ID``: that one). ``--roster`` adds a missing row per
-student without a submission (grader.roster). At the end it writes OUTDIR/class-report.html and
-.md (grader.class_report). Scenes not byte-identical to a public (bundled) scene are hidden:
+ result, and running the same command again grades only what is missing or stale, and says why
+(grader.instructor.regrade; ``--force``: all; ``--only ID``: that one), and what the wall-clock
+backstop stopped (the machine's doing, not the submission's: its row says so). Time limits are CPU
+time (``timeout`` per submission, PROPERTY_LIMIT per check), so machine load changes no grade.
+``--roster`` adds a missing row per student without a submission (grader.instructor.roster). At the
+end it writes OUTDIR/class-report.html and .md (grader.instructor.class_report). Scenes not
+byte-identical to a public (bundled) scene are hidden:
 their feedback never shows a reference state.
 """
 from __future__ import annotations
@@ -30,7 +33,7 @@ from massspring.reference.contract import COMPONENT_NAMES
 
 from massspring.grader.instructor import archive
 from massspring.grader.instructor import class_report, gradebook, regrade, roster as rosters
-from massspring.grader.checks.guard import SubmissionProcessError
+from massspring.grader.checks.guard import WALL, WALL_CLOCK_MARK, SubmissionProcessError, TimeLimit
 from massspring.grader.status import ERROR, MISSING, NOT_GRADABLE, STATUSES, TIMED_OUT, TIMEOUT, internal_reason
 from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
     write_json_data, write_text
@@ -49,7 +52,7 @@ class BatchOptions:
     outdir: Path
     scenes: Path
     jobs: int = field(default_factory=lambda: os.cpu_count() or 1)
-    timeout: float = 300.0
+    timeout: float = 300.0  # CPU seconds per submission (its sandboxed workers together)
     memory_mb: int = 1024
     force: bool = False
     only: tuple[str, ...] = ()
@@ -57,6 +60,18 @@ class BatchOptions:
     public_scenes: Path | None = None  # scenes identical to one of these are not hidden
     cluster: str | None = None  # a dask.distributed scheduler's address: grade there (grader.cluster)
     roster: Path | None = None  # roster.csv: who should have submitted (default: OUTDIR/roster.csv if any)
+    more_scenes: tuple[Path, ...] = ()  # further folders of scenes, graded besides ``scenes`` (--scenes again)
+    wall_timeout: float | None = None  # wall-clock backstop per submission (None: remote.wall_backstop(timeout))
+    check_limit: TimeLimit | None = None  # per property check (None: runner.PROPERTY_LIMIT)
+
+    @property
+    def scene_folders(self) -> list[Path]:
+        return [Path(self.scenes), *map(Path, self.more_scenes)]
+
+    @property
+    def wall_budget(self) -> float:
+        from massspring.grader.sandbox.remote import wall_backstop
+        return wall_backstop(self.timeout) if self.wall_timeout is None else self.wall_timeout
 
 
 class _Terminated(BaseException):
@@ -97,8 +112,15 @@ def _outcome_incidents(report) -> list[tuple[str, str]]:
     found = []
     for r in report.results:
         if r.outcome.status == TIMED_OUT and not r.outcome.message.startswith("not run"):
-            found.append((TIMEOUT, f"{r.component}: {r.name} did not finish in time"))
+            which = (f"ran past its {WALL_CLOCK_MARK} (the next run grades it again)" if r.outcome.timeout == WALL
+                     else "used up its CPU time limit")
+            found.append((TIMEOUT, f"{r.component}: {r.name} {which}"))
     return found
+
+
+def _by_wall_clock_first(incidents) -> list[tuple[str, str]]:
+    """Wall-clock time-outs first, so that the row's reason carries the mark that regrades it."""
+    return sorted(incidents, key=lambda i: WALL_CLOCK_MARK not in i[1])
 
 
 def grade_entry(entry: archive.Entry, slot: int, ctx: _Context) -> dict:
@@ -139,17 +161,18 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
                     data, not_gradable_markdown(entry.id, reason))
         session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
                                    budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
-                                   parent_dir=ctx.work_root)
+                                   parent_dir=ctx.work_root, wall_budget=ctx.options.wall_budget)
         try:
             try:
                 submission = session.start()
             except SubmissionProcessError as exc:
                 submission = Submission(folder=folder, errors={c: exc.message for c in FILES})
-            report = grade(submission, ctx.runs, free_run=False, evaluator=RemoteEvaluator(session))
+            report = grade(submission, ctx.runs, free_run=False, evaluator=RemoteEvaluator(session),
+                           limit=ctx.options.check_limit, cpu_clock=session.cpu_clock)
         finally:
             session.close()
         report.submission = entry.id
-        status, reason = gradebook.status_of(session.incidents + _outcome_incidents(report))
+        status, reason = gradebook.status_of(_by_wall_clock_first(session.incidents + _outcome_incidents(report)))
         data = to_gradescope(report)
         data["extra_data"] = {"status": status, "reason": reason, "digest": digest, "grading": ctx.grading,
                               "started": wall, "finished": time.time()}
@@ -246,7 +269,7 @@ def run_batch(options: BatchOptions) -> int:
     options.outdir.mkdir(parents=True, exist_ok=True)
     book = options.outdir / GRADEBOOK
     rows = {sid: row for sid, row in gradebook.read(book).items() if sid in ids}
-    plan = regrade.plan(entries, rows, options.outdir, options.scenes)
+    plan = regrade.plan(entries, rows, options.outdir, options.scene_folders)
     if options.only:
         todo = [e for e in entries if e.id in options.only]
     else:
@@ -294,19 +317,19 @@ def _roster(options: BatchOptions, ids: set):
 
 
 def _grade_all(todo: list, rows: dict, options: BatchOptions) -> None:
-    runs, problems = load_runs(options.scenes, options.public_scenes)
+    runs, problems = load_runs(options.scene_folders, options.public_scenes)
     for problem in problems:
         print(f"warning: {problem}", file=sys.stderr)
     if not runs:
-        raise ValueError(f"{options.scenes}: no test scenes (test*.xml) found")
+        raise ValueError(f"{', '.join(map(str, options.scene_folders))}: no gradable scenes (.xml) found")
     if options.cluster:
         from massspring.grader.instructor.cluster import schedule
-        _collect(schedule(todo, runs, options, regrade.fingerprint(options.scenes)), rows, options, len(todo))
+        _collect(schedule(todo, runs, options, regrade.fingerprint(options.scene_folders)), rows, options, len(todo))
         return
     work_root, framework = make_work_root()
     try:
         ctx = _Context(runs, framework, options, private_roots(options, work_root), work_root, os.getpid(),
-                       regrade.fingerprint(options.scenes))
+                       regrade.fingerprint(options.scene_folders))
         _collect(_schedule(todo, max(1, options.jobs), ctx), rows, options, len(todo))
     finally:
         remove_tree(str(work_root))
@@ -342,7 +365,7 @@ def make_work_root() -> tuple[Path, Framework]:
 
 def private_roots(options: BatchOptions, work_root: Path) -> list[str]:
     """Folders no submission may read: the grader, the class, the outputs, the scenes, the work root."""
-    private = [package.root(), options.submissions, options.outdir, options.scenes, work_root]
+    private = [package.root(), options.submissions, options.outdir, *options.scene_folders, work_root]
     return [str(Path(p).resolve()) for p in private]
 
 
@@ -364,7 +387,7 @@ def _schedule(todo: list, jobs: int, ctx: _Context):
     pending = list(todo)
     running = {}  # sentinel -> (entry, conn, process, slot, started)
     free = list(range(jobs))
-    limit = ctx.options.timeout + PARENT_MARGIN
+    limit = ctx.options.wall_budget + PARENT_MARGIN
     try:
         while pending or running:
             while pending and free:
@@ -390,7 +413,8 @@ def _schedule(todo: list, jobs: int, ctx: _Context):
                 if stuck and row is None:
                     process.kill()
                     row = gradebook.make_row(entry.id, {}, TIMEOUT,
-                                             f"grading did not finish within {limit:g} s", now - started)
+                                             f"grading did not finish within the {WALL_CLOCK_MARK} of {limit:g} s; "
+                                             "the next run grades it again", now - started)
                 process.join(5)
                 reader.close()
                 del running[sentinel]

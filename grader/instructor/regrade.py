@@ -18,7 +18,8 @@ from pathlib import Path
 from massspring.reference import package
 
 from massspring.grader.instructor import archive, gradebook
-from massspring.grader.status import REGRADED
+from massspring.grader.checks.guard import WALL_CLOCK_MARK
+from massspring.grader.status import REGRADED, TIMEOUT
 
 BATCH = "batch.json"
 KEPT_RUNS = 8  # scene lists kept in batch.json
@@ -27,8 +28,15 @@ NOT_GRADED_YET = "not graded yet"
 
 
 def scene_digests(scenes) -> dict[str, str]:
+    """Scene name -> digest, for one folder of scenes or several (then named FOLDER/scene)."""
     from massspring.grader.runner import find_scenes
-    return {os.path.relpath(p, scenes): hashlib.sha256(Path(p).read_bytes()).hexdigest() for p in find_scenes(scenes)}
+    folders = [scenes] if isinstance(scenes, (str, os.PathLike)) else list(scenes)
+    digests = {}
+    for folder in folders:
+        prefix = "" if len(folders) == 1 else Path(folder).name + "/"
+        for p in find_scenes(folder):
+            digests[prefix + os.path.relpath(p, folder)] = hashlib.sha256(Path(p).read_bytes()).hexdigest()
+    return digests
 
 
 def combined(digests: dict[str, str]) -> str:
@@ -120,6 +128,8 @@ def why(entry: archive.Entry, row: dict | None, outdir: Path, plan: Plan, earlie
         return NOT_GRADED_YET
     if row.get("status") in REGRADED or row.get("reason", "").startswith("internal grader error"):
         return "because the grader failed on it last time"
+    if row.get("status") == TIMEOUT and WALL_CLOCK_MARK in row.get("reason", ""):
+        return "because the wall-clock backstop stopped it (the machine's load or a sleep, not its CPU time)"
     try:
         extra = json.loads((outdir / entry.id / gradebook.RESULTS).read_text()).get("extra_data") or {}
     except (OSError, ValueError, AttributeError):

@@ -195,3 +195,28 @@ def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, scenes):
     assert strip(read_book(tmp_path / "killed")) == strip(read_book(tmp_path / "full"))
     for sid in partial:  # finished rows were kept, not regraded
         assert read_book(tmp_path / "killed")[sid]["seconds"] == partial[sid]["seconds"]
+
+
+def test_a_row_ended_by_the_wall_clock_backstop_is_graded_again(tmp_path):
+    """CPU time-outs are the submission's doing and stay; the wall-clock backstop's are the
+    machine's (or a sleep's), so the next run grades such a row again."""
+    from massspring.grader.checks.guard import WALL_CLOCK_MARK
+    from massspring.grader.instructor import archive, gradebook, regrade
+    from massspring.grader.status import GRADED, TIMEOUT
+
+    klass = tmp_path / "class"
+    build_class(klass, adversarial=(), normal=("correct",))
+    entries, _ = archive.discover(klass)
+    entry = next(e for e in entries if e.id == "correct")
+    scenes = copy_scenes(tmp_path / "scenes", ["SpringTests/test00symplectic.xml"])
+    out = tmp_path / "out"
+    plan = regrade.plan([entry], {}, out, scenes)
+    (out / entry.id).mkdir(parents=True)
+    (out / entry.id / gradebook.RESULTS).write_text(json.dumps(
+        {"extra_data": {"digest": archive.content_digest(entry), "grading": plan.fingerprint}}))
+
+    def why(status, reason):
+        return regrade.why(entry, gradebook.make_row(entry.id, {}, status, reason, 1.0), out, plan, {})
+    assert why(GRADED, "") is None
+    assert why(TIMEOUT, "SpringForce: check_hookes_law used up its CPU time limit") is None
+    assert "wall-clock" in why(TIMEOUT, f"the submission ran past the {WALL_CLOCK_MARK} of 1200 s")
