@@ -124,7 +124,10 @@ def run(scene: Scene, integrator, settings: RunSettings, writer=None, every: int
     started = time.perf_counter()
     with np.errstate(all="ignore"):  # a blow-up is reported by check_finite, not by warnings
         try:
-            _loop(scene, integrator.step, steps, dt, hook, rng, writer, keep, record, check, progress)
+            if hook is None and hasattr(integrator, "advance"):  # an engine (reference.engines)
+                _advance_loop(scene, integrator.advance, steps, dt, writer, keep, record, check, progress)
+            else:
+                _loop(scene, integrator.step, steps, dt, hook, rng, writer, keep, record, check, progress)
         except NewtonDidNotConverge as exc:  # the scene holds the state before the failed step
             raise NewtonDidNotConverge(watch.explain_newton(str(exc), int(round(scene.t / dt)) + 1),
                                        exc.iterations, exc.residual) from None
@@ -150,6 +153,36 @@ def _loop(scene, step, steps, dt, hook, rng, writer, keep, record, check, progre
             progress(n)
 
 
-def simulate_spec(spec: SceneSpec, settings: RunSettings, components: Components = REFERENCE, **kwargs):
+def _advance_loop(scene, advance, steps, dt, writer, keep, record, check, progress) -> None:
+    """_loop for an engine that takes many steps per call: the same records, checks and progress
+    at the same step numbers, each batch of steps up to the next of them in one call."""
+    marks = iter(sorted(keep)) if writer is not None and keep is not None else None
+    mark, n = 0, 0
+    while n < steps:
+        stop = min(steps, (n | 255) + 1)  # the next check or progress step, every 256
+        if writer is not None:
+            while marks is not None and mark <= n:
+                mark = next(marks, steps)
+            stop = n + 1 if marks is None else min(stop, mark)
+        advance(scene, dt, stop - n)
+        n = stop
+        scene.t = n * dt
+        if writer is not None and (keep is None or n in keep):
+            record(n)
+        elif not n & 255:
+            check(n)
+        if progress is not None and not n & 255:
+            progress(n)
+
+
+def simulate_spec(spec: SceneSpec, settings: RunSettings, components: Components = REFERENCE,
+                  engine: str = "numpy", **kwargs):
+    """Build and run a scene; ``engine`` names its evaluation path (reference.engines; "auto" chooses)."""
     scene = build_scene(spec, components)
-    return scene, run(scene, make_integrator(settings.integrator, components), settings, **kwargs)
+    integrator = make_integrator(settings.integrator, components)
+    if engine != "numpy":
+        from massspring.reference.engines import choose, stepper_for
+
+        chosen = choose(scene, settings.integrator, settings.steps, components, script_for(scene.tag) is not None, engine)
+        integrator = stepper_for(chosen, scene, settings.integrator, integrator)
+    return scene, run(scene, integrator, settings, **kwargs)

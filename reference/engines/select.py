@@ -1,0 +1,90 @@
+"""Choosing a scene's evaluation path once, when the run is built.
+
+``choose`` names the engine for a run: ``numpy`` unless the run qualifies for another (every
+force and the integrator are the reference's own classes, explicit or symplectic Euler, no
+scene script); then ``floats`` for tiny scenes, ``numba`` for runs long enough to repay
+importing it (when the ``[fast]`` extra is installed), ``fused`` otherwise. The thresholds
+are measured by ``benchmarks/engine_speed.py`` (README, "Performance").
+"""
+from __future__ import annotations
+
+import importlib.util
+
+from massspring.reference.scene_file import SceneError
+
+ENGINES = ("auto", "numpy", "floats", "fused", "numba")
+# Plain floats beat numpy's per-call overhead up to about this many springs and pairs
+# (a step costs about 0.3 us per spring in floats, about 12 us plus 0.02 us per spring in numpy).
+FLOAT_FORCES = 24
+# numba costs about 0.25 s more start-up (importing it, loading its cache) and saves about
+# 7 ns per spring-step against fused: it pays from about 3.5e7 spring-steps (1,800 steps of
+# the 19,800-spring cloth).
+NUMBA_SPRING_STEPS = 3.5e7
+EXPLICIT = ("explicit-euler", "symplectic-euler")
+
+
+class EngineError(SceneError):
+    """An engine was asked for a run it cannot take; the message says why and what to use."""
+
+
+def numba_available() -> bool:
+    return importlib.util.find_spec("numba") is not None
+
+
+def why_not(scene, integrator: str, components, scripted: bool) -> str | None:
+    """Why only the numpy path can run this, or None if every engine can."""
+    from massspring.reference.components import REFERENCE
+    from massspring.reference.engines.table import force_table
+
+    if components != REFERENCE:
+        return "a component other than the reference's is swapped in (only the numpy path runs it)"
+    if integrator not in EXPLICIT:
+        return f"{integrator} runs on the numpy path only (engines take explicit-euler and symplectic-euler)"
+    if scripted:
+        return f"the scene's script ({scene.tag!r}) changes the state between steps; it runs on the numpy path"
+    if force_table(scene) is None:
+        return "the scene's forces are not the reference's own classes"
+    return None
+
+
+def choose(scene, integrator: str, steps: int, components, scripted: bool, requested: str = "auto") -> str:
+    """The engine for this run; EngineError if ``requested`` names one that cannot run it."""
+    if requested not in ENGINES:
+        raise EngineError(f"engine {requested!r} is not available; expected one of {', '.join(ENGINES)}")
+    if requested == "numpy":
+        return "numpy"
+    reason = why_not(scene, integrator, components, scripted)
+    if requested == "auto":
+        if reason is not None:
+            return "numpy"
+        from massspring.reference.engines.table import force_table
+
+        table = force_table(scene)
+        springs, forces = table.springs, table.springs + table.pairs
+        if forces <= FLOAT_FORCES and scene.num_particles <= 2 * FLOAT_FORCES:
+            return "floats"
+        if numba_available() and springs * steps >= NUMBA_SPRING_STEPS:
+            return "numba"
+        return "fused"
+    if reason is not None:
+        raise EngineError(f"{scene.spec.path}: --engine {requested} cannot run this: {reason}")
+    if requested == "numba" and not numba_available():
+        raise EngineError("--engine numba needs numba: pip install 'massspring[fast]'")
+    return requested
+
+
+def stepper_for(name: str, scene, integrator: str, reference_integrator):
+    """What ``simulation.run`` steps with: the reference integrator for ``numpy``, else the engine
+    (which takes the reference integrator for a step it hands back, see ``floats``)."""
+    if name == "numpy":
+        return reference_integrator
+    from massspring.reference.engines.table import force_table
+
+    table = force_table(scene)
+    if name == "floats":
+        from massspring.reference.engines.floats import FloatStepper as cls
+    elif name == "fused":
+        from massspring.reference.engines.fused import FusedStepper as cls
+    else:
+        from massspring.reference.engines.compiled import CompiledStepper as cls
+    return cls(scene, table, integrator, reference_integrator)

@@ -1,0 +1,154 @@
+"""The evaluation paths (reference.engines) against the numpy path, on every bundled scene.
+
+Each engine is checked the way the course oracle grades: from every frame of the numpy
+path's own trajectory it takes one step, which must land on the numpy path's next frame to
+rounding (per particle, far below the oracle's 1e-10). ``fused`` must be bit for bit equal
+over the whole run. A run that blows up on numpy must blow up with the same message.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from massspring.reference.components import REFERENCE, build_scene
+from massspring.reference.engines import EngineError, choose, stepper_for
+from massspring.reference.engines.select import numba_available
+from massspring.reference.engines.table import force_table
+from massspring.reference.scene_file import load_scene
+from massspring.reference.simulation import (RunSettings, SimulationBlowUp, make_integrator, settings_for,
+                                             simulate_spec)
+from massspring.reference.solution.spring_force import SpringForce
+
+from ._helpers import ASSETS, MemoryWriter, scene_of, particle
+
+EVERY_SCENE = sorted(ASSETS.rglob("*.xml"))
+IDS = [str(p.relative_to(ASSETS)) for p in EVERY_SCENE]
+ENGINES = ["floats", "fused"] + (["numba"] if numba_available() else [])
+MAX_STEPS = 1500  # enough to pass every scene's interesting part (and the blow-ups); keeps the file fast
+# one step from the same state: per-particle residual, relative to the state's size (1 ulp is 2.2e-16)
+STEP_TOLERANCE = 1e-13
+
+
+def trajectory(spec, settings, engine):
+    """(frames x, frames v, blow-up message or None) of a run on ``engine``."""
+    writer = MemoryWriter()
+    try:
+        simulate_spec(spec, settings, engine=engine, writer=writer)
+        failure = None
+    except SimulationBlowUp as exc:
+        failure = str(exc)
+    return np.array(writer.x), np.array(writer.v), failure
+
+
+def capped(spec):
+    s = settings_for(spec)
+    return RunSettings(s.integrator, s.dt, min(s.duration, MAX_STEPS * s.dt))
+
+
+def residual(a, b):
+    """Per-particle Euclidean norm of a - b, relative to 1 + the largest entry of b."""
+    d = (a - b).reshape(-1, 2)
+    return np.hypot(d[:, 0], d[:, 1]).max(initial=0.0) / (1.0 + np.abs(b).max(initial=0.0))
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+@pytest.mark.parametrize("path", EVERY_SCENE, ids=IDS)
+def test_engine_steps_like_numpy_on_every_bundled_scene(path, engine):
+    spec = load_scene(path)
+    settings = capped(spec)
+    scene = build_scene(spec)
+    scripted = spec.tag == "ParticleFountain"
+    reason = choose(scene, settings.integrator, settings.steps, REFERENCE, scripted) == "numpy"
+    if reason:  # only the numpy path may run it: asking for the engine is refused with a reason
+        with pytest.raises(EngineError, match="cannot run this"):
+            simulate_spec(spec, settings, engine=engine)
+        return
+    x, v, failure = trajectory(spec, settings, "numpy")
+    ex, ev, engine_failure = trajectory(spec, settings, engine)
+    assert engine_failure == failure  # the same blow-up report (step, particle, cause), or none
+    # one step from each of the numpy path's finite frames lands on its next frame
+    stepper = stepper_for(engine, scene, settings.integrator, make_integrator(settings.integrator))
+    worst = 0.0
+    with np.errstate(all="ignore"):
+        for k in range(len(x) - 1):
+            if not (np.isfinite(x[k + 1]).all() and np.isfinite(v[k + 1]).all()):
+                break
+            scene.x[:], scene.v[:] = x[k], v[k]
+            stepper.step(scene, settings.dt)
+            worst = max(worst, residual(scene.x, x[k + 1]), residual(scene.v, v[k + 1]))
+    assert worst <= STEP_TOLERANCE, f"{engine}: largest one-step residual {worst:.2e}"
+    if engine == "fused":  # the same operations in the same order: every bit of every frame
+        assert np.array_equal(ex, x, equal_nan=True) and np.array_equal(ev, v, equal_nan=True)
+
+
+def hand_scene(engine, integrator):
+    """Two unit masses 1 apart along x, one spring k = 3, l0 = 0.5, b = 0; dt = 0.1, one step."""
+    scene, integrator_ = scene_of(particle(px=0), particle(px=1), '<edge i="0" j="1"/>',
+                                  '<springforce edge="0" k="3" l0="0.5"/>', integrator=integrator, dt=0.1)
+    return scene, stepper_for(engine, scene, integrator, integrator_)
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_one_spring_step_by_hand(engine):
+    # stretch 0.5: the force on particle 0 is +k 0.5 = 1.5 along x, on particle 1 -1.5.
+    # symplectic: v0 = 0.1 * 1.5 = 0.15, x0 = 0.1 * 0.15 = 0.015; explicit: x unchanged, v the same
+    scene, stepper = hand_scene(engine, "symplectic-euler")
+    stepper.step(scene, 0.1)
+    np.testing.assert_allclose(scene.v, [0.15, 0, -0.15, 0], atol=1e-15)
+    np.testing.assert_allclose(scene.x, [0.015, 0, 0.985, 0], atol=1e-15)
+    scene, stepper = hand_scene(engine, "explicit-euler")
+    stepper.step(scene, 0.1)
+    np.testing.assert_allclose(scene.x, [0, 0, 1, 0], atol=0)
+    np.testing.assert_allclose(scene.v, [0.15, 0, -0.15, 0], atol=1e-15)
+
+
+def test_a_student_class_keeps_the_numpy_path():
+    class StudentSpring(SpringForce):  # a swapped-in class, even one that behaves like the reference
+        pass
+
+    spec = load_scene(ASSETS / "SpringTests" / "test00symplectic.xml")
+    components = REFERENCE.with_(SpringForce=StudentSpring)
+    scene = build_scene(spec, components)
+    assert force_table(scene) is None
+    assert choose(scene, "symplectic-euler", 100, components, False) == "numpy"
+    for engine in ENGINES:
+        with pytest.raises(EngineError, match="other than the reference"):
+            choose(scene, "symplectic-euler", 100, components, False, engine)
+
+
+def test_implicit_integrators_stay_on_numpy():
+    spec = load_scene(ASSETS / "SpringTests" / "test00symplectic.xml")
+    scene = build_scene(spec)
+    for integrator in ("linearized-implicit-euler", "implicit-euler"):
+        assert choose(scene, integrator, 100, REFERENCE, False) == "numpy"
+        with pytest.raises(EngineError, match="numpy path only"):
+            choose(scene, integrator, 100, REFERENCE, False, "fused")
+        settings = RunSettings(integrator, spec.dt, 0.5)
+        _, numpy_run = simulate_spec(spec, settings, engine="numpy")
+        _, auto_run = simulate_spec(spec, settings, engine="auto")
+        assert auto_run.energy_end == numpy_run.energy_end
+
+
+def test_auto_picks_floats_for_sun_earth_and_a_batch_engine_for_a_cloth():
+    sun_earth = build_scene(load_scene(ASSETS / "GravityTests" / "test00symplectic.xml"))
+    assert choose(sun_earth, "symplectic-euler", 4000, REFERENCE, False) == "floats"
+    lines = [particle(px=0.1 * c) for c in range(60)]
+    lines += [f'<edge i="{c}" j="{c + 1}"/>' for c in range(59)]
+    lines += [f'<springforce edge="{e}" k="100" l0="0.1" b="0.1"/>' for e in range(59)]
+    chain, _ = scene_of(*lines)
+    assert choose(chain, "symplectic-euler", 10, REFERENCE, False) == "fused"
+    if numba_available():
+        assert choose(chain, "symplectic-euler", 10**9, REFERENCE, False) == "numba"
+
+
+def test_without_numba_nothing_changes(monkeypatch):
+    from massspring.reference.engines import select
+
+    monkeypatch.setattr(select, "numba_available", lambda: False)
+    lines = [particle(px=0.1 * c) for c in range(60)]
+    lines += [f'<edge i="{c}" j="{c + 1}"/>' for c in range(59)]
+    lines += [f'<springforce edge="{e}" k="100" l0="0.1"/>' for e in range(59)]
+    chain, _ = scene_of(*lines)
+    assert choose(chain, "symplectic-euler", 10**9, REFERENCE, False) == "fused"
+    with pytest.raises(EngineError, match=r"massspring\[fast\]"):
+        choose(chain, "symplectic-euler", 10, REFERENCE, False, "numba")
