@@ -5,12 +5,14 @@ wheel as package data; everything that copies them (handout, Gradescope zip, san
 """
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 
 
 def _folder(package: str) -> Path:
     # an installed wheel (or a checkout) is a real folder; a zipped install is not supported
+    from importlib import resources  # here, not at the top: it imports zipfile, tempfile and shutil
+    # (about 10 ms), and the command line imports this module before any command runs
+
     return Path(str(resources.files(package)))
 
 

@@ -1,12 +1,15 @@
 """The plain-float engine: a tiny scene stepped with Python floats, no numpy call per step.
 
 numpy spends about a microsecond on each call whatever the array's length, and one reference
-step makes about ten of them; for sun-earth's 4 state entries plain floats are several
-times faster. Each operation is the numpy path's, in its order (``SpringForce.add_gradient``,
-``GravitationalForce.add_gradient``, the scatter's i-sides before its j-sides, then the
-integrator's updates), so results agree to the last bit except where ``math.hypot`` rounds
-differently from numpy's ``hypot`` (1 ulp, about 0.2% of lengths; the numpy path uses hypot
-for up to 64 pairs and sqrt(dx^2 + dy^2) above, and so does this one).
+step makes about ten of them; for sun-earth's 4 state entries plain floats are several times
+faster. The engine writes, once per scene, one Python function whose local variables are the
+state entries and the scene's constants, and whose lines are the numpy path's operations in
+its order: ``SpringForce.add_gradient`` and ``GravitationalForce.add_gradient`` (each state
+entry summing its i-side pushes, then its j-side ones, as ``np.add.at`` then
+``np.subtract.at`` do), simple gravity, drag, then the integrator's updates. Results agree to
+the last bit except where ``math.hypot`` rounds differently from numpy's ``hypot`` (1 ulp,
+about 0.2% of lengths; the numpy path uses hypot for up to 64 pairs, sqrt(dx^2 + dy^2) above,
+and so does this one). The function's source is kept in ``source`` for reading.
 
 A division by zero (a spring or pair whose particles coincide) raises in Python where numpy
 gives inf or NaN; that one step is then taken by the numpy integrator, so a blow-up is
@@ -26,96 +29,99 @@ class FloatStepper:
 
     def __init__(self, scene, table: ForceTable, integrator: str, fallback):
         self._fallback = fallback  # the numpy integrator, for a step that divides by zero
-        self._symplectic = integrator == "symplectic-euler"
-        self._inverse_mass = scene.inverse_mass.tolist()
-        fixed = set(scene.fixed_dofs.tolist())
-        self._free = [a for a in range(len(scene.x)) if a not in fixed]
-        ends = table.spring_ends.tolist()
-        zero = [float(l0) == 0.0 for l0 in table.l0.tolist()]
-        self._springs = [(2 * i, 2 * j, k, k_l0, b, z) for (i, j), k, k_l0, b, z in
-                         zip(ends, table.k.tolist(), table.k_l0.tolist(), table.b.tolist(), zero)]
-        self._damped = table.damped
-        self._spring_hypot = table.springs <= HYPOT_PAIRS
-        self._pairs = [(2 * i, 2 * j, gmm) for (i, j), gmm in zip(table.pair_ends.tolist(), table.gmm.tolist())]
-        self._pair_hypot = table.pairs <= HYPOT_PAIRS
-        self._gravity = [g.tolist() for g in table.gravity]
-        self._drag = list(table.drag)
-        self._zeros = [0.0] * len(scene.x)
+        self.source, constants = step_source(scene, table, integrator == "symplectic-euler")
+        namespace = {"hypot": math.hypot, "sqrt": math.sqrt}
+        exec(compile(self.source, f"<floats engine for {scene.spec.path}>", "exec"), namespace)
+        self._run, self._constants = namespace["advance"], constants
 
     def step(self, scene, dt: float) -> None:
         self.advance(scene, dt, 1)
 
     def advance(self, scene, dt: float, count: int) -> None:
         """``count`` steps of ``dt`` on scene.x and scene.v."""
-        x, v = scene.x.tolist(), scene.v.tolist()
-        for _ in range(count):
-            try:
-                self._step(x, v, dt)
-            except ZeroDivisionError:  # numpy's inf/NaN for this step, as the numpy path has it
-                scene.x[:], scene.v[:] = x, v
+        while count > 0:
+            done, x, v = self._run(count, dt, self._constants, *scene.x.tolist(), *scene.v.tolist())
+            scene.x[:], scene.v[:] = x, v
+            count -= done
+            if count:  # step ``done + 1`` divided by zero: numpy's inf / NaN for it
                 self._fallback.step(scene, dt)
-                x, v = scene.x.tolist(), scene.v.tolist()
-        scene.x[:], scene.v[:] = x, v
-
-    def _step(self, x: list, v: list, dt: float) -> None:
-        g = self._gradient(x, v)  # raises before x or v changes
-        inverse_mass, h = self._inverse_mass, -dt
-        if self._symplectic:
-            for a in range(len(v)):
-                v[a] += g[a] * inverse_mass[a] * h
-            for a in self._free:
-                x[a] += v[a] * dt
-        else:
-            for a in self._free:
-                x[a] += v[a] * dt
-            for a in range(len(v)):
-                v[a] += g[a] * inverse_mass[a] * h
-
-    def _gradient(self, x: list, v: list) -> list:
-        g = self._zeros.copy()
-        if self._springs:
-            self._add_springs(x, v, g)
-        if self._pairs:
-            self._add_pairs(x, g)
-        for mg in self._gravity:
-            for a in range(len(g)):
-                g[a] -= mg[a]
-        for b in self._drag:
-            for a in range(len(g)):
-                g[a] += b * v[a]
-        return g
-
-    def _add_springs(self, x: list, v: list, g: list) -> None:
-        push = []
-        hypot, sqrt, damped = self._spring_hypot, math.sqrt, self._damped
-        for i, j, k, k_l0, b, zero in self._springs:
-            dx, dy = x[i] - x[j], x[i + 1] - x[j + 1]
-            l = math.hypot(dx, dy) if hypot else sqrt(dx * dx + dy * dy)
-            c = k - (0.0 if zero else k_l0 / l)
-            if damped:
-                ll = l * l
-                if not (zero and ll == 0.0):  # no direction, no damping
-                    c += (dx * (v[i] - v[j]) + dy * (v[i + 1] - v[j + 1])) * b / ll
-            push.append((dx * c, dy * c))
-        _scatter(self._springs, push, g)
-
-    def _add_pairs(self, x: list, g: list) -> None:
-        push = []
-        hypot, sqrt = self._pair_hypot, math.sqrt
-        for i, j, gmm in self._pairs:
-            dx, dy = x[i] - x[j], x[i + 1] - x[j + 1]
-            l = math.hypot(dx, dy) if hypot else sqrt(dx * dx + dy * dy)
-            c = gmm / (l * l * l)
-            push.append((dx * c, dy * c))
-        _scatter(self._pairs, push, g)
+                count -= 1
 
 
-def _scatter(pairs: list, push: list, g: list) -> None:
+def step_source(scene, table: ForceTable, symplectic: bool) -> tuple[str, tuple]:
+    """(source of ``advance(count, dt, constants, x0, ..., v0, ...)``, the constants it unpacks)."""
+    n2 = len(scene.x)
+    names, values = [], []
+
+    def constant(prefix: str, value: float) -> str:
+        names.append(f"{prefix}{len(names)}")
+        values.append(float(value))
+        return names[-1]
+
+    terms = [[] for _ in range(n2)]  # per state entry, what its gradient sums, in order
+    body = []
+    pushes = []
+    for s, ((i, j), k, k_l0, b, l0) in enumerate(zip(table.spring_ends.tolist(), table.k.tolist(),
+                                                     table.k_l0.tolist(), table.b.tolist(), table.l0.tolist())):
+        i, j = 2 * i, 2 * j
+        body += _difference(i, j, table.springs <= HYPOT_PAIRS)
+        zero = l0 == 0.0
+        body.append(f"c = {constant('k', k)} - " + ("0.0" if zero else f"{constant('kl', k_l0)} / l"))
+        if table.damped:
+            body.append("ll = l * l")
+            damping = f"c += (dx * (v{i} - v{j}) + dy * (v{i + 1} - v{j + 1})) * {constant('b', b)} / ll"
+            body.append(f"if ll != 0.0: {damping}" if zero else damping)  # zero rest, l = 0: no damping
+        body.append(f"sx{s} = dx * c; sy{s} = dy * c")
+        pushes.append((i, j, f"sx{s}", f"sy{s}"))
+    _scatter(pushes, terms)
+    pushes = []
+    for p, ((i, j), gmm) in enumerate(zip(table.pair_ends.tolist(), table.gmm.tolist())):
+        i, j = 2 * i, 2 * j
+        body += _difference(i, j, table.pairs <= HYPOT_PAIRS)
+        body.append(f"c = {constant('gmm', gmm)} / (l * l * l)")
+        body.append(f"px{p} = dx * c; py{p} = dy * c")
+        pushes.append((i, j, f"px{p}", f"py{p}"))
+    _scatter(pushes, terms)
+    for mg in table.gravity:
+        for a, value in enumerate(mg.tolist()):
+            terms[a].append(f"- {constant('mg', value)}")
+    for b in table.drag:
+        drag = constant("drag", b)
+        for a in range(n2):
+            terms[a].append(f"+ {drag} * v{a}")
+    body += [f"g{a} = 0.0 {' '.join(t)}".rstrip() for a, t in enumerate(terms)]
+    inverse = [constant("im", w) for w in scene.inverse_mass.tolist()]
+    fixed = set(scene.fixed_dofs.tolist())
+    velocity = [f"v{a} = v{a} + g{a} * {inverse[a]} * h" for a in range(n2)]  # fixed: + 0 (or NaN, as numpy)
+    position = [f"x{a} = x{a} + v{a} * dt" for a in range(n2) if a not in fixed]
+    update = velocity + position if symplectic else position + velocity
+    xs = ", ".join(f"x{a}" for a in range(n2))
+    vs = ", ".join(f"v{a}" for a in range(n2))
+    lines = [f"def advance(count, dt, constants, {xs}, {vs}):",
+             f"    {', '.join(names)}{',' if len(names) == 1 else ''} = constants" if names else "    pass",
+             "    h = -dt",
+             "    for n in range(count):",
+             "        try:",
+             *(f"            {line}" for line in body or ["pass"]),
+             "        except ZeroDivisionError:",
+             f"            return n, ({xs},), ({vs},)",
+             *(f"        {line}" for line in update),
+             f"    return count, ({xs},), ({vs},)"]
+    return "\n".join(lines) + "\n", tuple(values)
+
+
+def _difference(i: int, j: int, hypot: bool) -> list[str]:
+    """d = x_i - x_j and l = |d|, as PairIncidence.difference and .length compute them."""
+    length = "l = hypot(dx, dy)" if hypot else "l = sqrt(dx * dx + dy * dy)"
+    return [f"dx = x{i} - x{j}; dy = x{i + 1} - x{j + 1}", length]
+
+
+def _scatter(pushes: list, terms: list) -> None:
     """+push on each i, then -push on each j: per state entry, the order of np.add.at then
     np.subtract.at (and of grad[i] += ...; grad[j] -= ... where indices are distinct)."""
-    for (i, _j, *_), (px, py) in zip(pairs, push):
-        g[i] += px
-        g[i + 1] += py
-    for (_i, j, *_), (px, py) in zip(pairs, push):
-        g[j] -= px
-        g[j + 1] -= py
+    for i, _j, px, py in pushes:
+        terms[i].append(f"+ {px}")
+        terms[i + 1].append(f"+ {py}")
+    for _i, j, px, py in pushes:
+        terms[j].append(f"- {px}")
+        terms[j + 1].append(f"- {py}")
