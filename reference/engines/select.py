@@ -13,12 +13,13 @@ import importlib.util
 from massspring.reference.scene_file import SceneError
 
 ENGINES = ("auto", "numpy", "floats", "fused", "numba")
-# Plain floats beat numpy's per-call overhead up to about this many springs and pairs
-# (a step costs about 0.3 us per spring in floats, about 12 us plus 0.02 us per spring in numpy).
-FLOAT_FORCES = 24
-# numba costs about 0.25 s more start-up (importing it, loading its cache) and saves about
-# 7 ns per spring-step against fused: it pays from about 3.5e7 spring-steps (1,800 steps of
-# the 19,800-spring cloth).
+# Plain floats beat numpy's per-call overhead up to about 45 springs and pairs (measured side
+# by side on damped cloths: floats / fused = 0.26 at 13 springs, 0.69 at 31, 1.03 at 49).
+FLOAT_FORCES = 40
+FLOAT_PARTICLES = 64
+# numba costs more start-up (importing it, loading its cache) and saves a fixed time per
+# spring-step against fused; on the 19,800-spring cloth it pays from about 1,800 steps
+# (benchmarks/engine_speed.py prints the break-even it measures).
 NUMBA_SPRING_STEPS = 3.5e7
 EXPLICIT = ("explicit-euler", "symplectic-euler")
 
@@ -61,7 +62,7 @@ def choose(scene, integrator: str, steps: int, components, scripted: bool, reque
 
         table = force_table(scene)
         springs, forces = table.springs, table.springs + table.pairs
-        if forces <= FLOAT_FORCES and scene.num_particles <= 2 * FLOAT_FORCES:
+        if forces <= FLOAT_FORCES and scene.num_particles <= FLOAT_PARTICLES:
             return "floats"
         if numba_available() and springs * steps >= NUMBA_SPRING_STEPS:
             return "numba"

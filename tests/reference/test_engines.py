@@ -152,3 +152,54 @@ def test_without_numba_nothing_changes(monkeypatch):
     assert choose(chain, "symplectic-euler", 10**9, REFERENCE, False) == "fused"
     with pytest.raises(EngineError, match=r"massspring\[fast\]"):
         choose(chain, "symplectic-euler", 10, REFERENCE, False, "numba")
+
+
+# --- massspring simulate --engine ---------------------------------------------------------------
+
+def run_cli(capsys, *argv):
+    from massspring.reference.cli import main
+
+    status = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_simulate_engine_writes_the_numpy_trajectory(capsys, tmp_path, engine):
+    scene = ASSETS / "SystemTests" / "test02symplectic.xml"  # 25 particles, 56 springs, 1000 steps
+    runs = {}
+    for name in ("numpy", engine):
+        path = tmp_path / f"{name}.bin"
+        status, _, err = run_cli(capsys, "simulate", scene, "-o", path, "--no-progress", "--engine", name)
+        assert status == 0, err
+        runs[name] = np.fromfile(path, dtype="<f8")
+    assert runs[engine].size == runs["numpy"].size == 1001 * 4 * 25
+    if engine == "fused":
+        assert np.array_equal(runs[engine], runs["numpy"])
+    else:  # rounding differences only, over the whole free run
+        np.testing.assert_allclose(runs[engine], runs["numpy"], rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_every_kth_frame_is_the_same_frame(capsys, tmp_path, engine):
+    # the engines take the steps between recorded frames in one call: the frames and times kept
+    # must be those of the numpy path (0, 7, 14, ..., and the last, 500)
+    frames = {}
+    for name in ("numpy", engine):
+        path = tmp_path / f"{name}.npz"
+        status, _, err = run_cli(capsys, "simulate", ASSETS / "SpringTests" / "test00symplectic.xml", "-o", path,
+                                 "--every", 7, "--no-progress", "--engine", name)
+        assert status == 0, err
+        with np.load(path) as data:
+            frames[name] = (data["t"].copy(), data["x"].copy())
+    t, x = frames["numpy"]
+    np.testing.assert_array_equal(frames[engine][0], t)
+    assert len(t) == 500 // 7 + 2
+    np.testing.assert_allclose(frames[engine][1], x, rtol=0, atol=1e-12)
+
+
+def test_an_engine_that_cannot_run_the_scene_is_a_one_line_error(capsys):
+    status, _, err = run_cli(capsys, "simulate", ASSETS / "ParticleFountain.xml", "--engine", "floats", "--no-progress")
+    assert status == 2
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and "script" in lines[0] and "numpy" in lines[0]
