@@ -33,7 +33,7 @@ CPP_PROCESS = {1000: 0.52, 5000: 0.55}  # C++ whole process / numpy path's, 100 
 SIZES = {"sun-earth": None, "10": (2, 5), "100": (10, 10), "1,024": (32, 32), "10,000": (100, 100),
          "99,856": (316, 316)}
 QUICK_SIZES = ("sun-earth", "10", "100", "1,024", "10,000")
-FLOATS_MAX_PARTICLES = 1100  # above this a plain-float step takes milliseconds: not timed
+FLOATS_MAX_PARTICLES = 100  # above this plain floats are many times slower than numpy: not timed
 ENGINE_ORDER = ("numpy", "floats", "fused", "numba")
 
 
@@ -44,6 +44,9 @@ def add_parser(sub) -> None:
     p.add_argument("--quick", action="store_true", help="sizes up to 10,000 particles, 3 rounds, no process runs")
     p.add_argument("--rounds", type=int, default=7, help="timed rounds per engine and size (default 7)")
     p.add_argument("--no-process", action="store_true", help="skip the whole-process and start-up sections")
+    p.add_argument("--only-process", action="store_true", help="only the whole-process and start-up sections")
+    p.add_argument("--sizes", nargs="+", choices=list(SIZES), metavar="SIZE",
+                   help=f"scene sizes for section 1 (default all: {', '.join(SIZES)})")
     p.set_defaults(run=main)
 
 
@@ -132,8 +135,12 @@ def section_steps(sizes, rounds: int) -> None:
 
     print(f"1. inside the process: time per step (median of {rounds} rounds taken in turns), "
           "implied C++ ratio = (engine / numpy) / 0.58")
-    rows = []
+    headers = ["particles", "springs", "engine", "us/step", "x numpy", "x C++", "peak MiB"]
+    widths = [9, 7, 26, 9, 7, 5, 8]
+    print("  " + "  ".join(h.ljust(w) if i == 0 else h.rjust(w) for i, (h, w) in enumerate(zip(headers, widths))))
+    print("  " + "  ".join("-" * w for w in widths))
     for size in sizes:
+        rows = []
         spec = scene_spec(size)
         engines = [e for e in engines_here() if e != "floats" or spec.num_particles <= FLOATS_MAX_PARTICLES]
         per_step = time_size(spec, engines, rounds)
@@ -143,7 +150,9 @@ def section_steps(sizes, rounds: int) -> None:
             rows.append([size if e == engines[0] else "", f"{len(spec.spring_k):,}" if e == engines[0] else "",
                          e + (" (auto, 1000 steps)" if e == auto else ""), f"{per_step[e] * 1e6:.2f}",
                          f"{ratio:.3f}", f"{ratio / CPP_PER_STEP:.2f}", f"{traced_peak(spec, e) / 2**20:.2f}"])
-    table(["particles", "springs", "engine", "us/step", "x numpy", "x C++", "peak MiB"], rows)
+        for r in rows:
+            print("  " + "  ".join(v.ljust(w) if i == 0 else v.rjust(w) for i, (v, w) in enumerate(zip(r, widths))),
+                  flush=True)
     print("  (x C++ <= 1.0 is as fast as the course tool; peak MiB: tracemalloc peak of building the scene and "
           "its engine and 3 steps)")
     print()
@@ -274,7 +283,8 @@ def main(args) -> int:
     started = time.perf_counter()
     header()
     rounds = 3 if args.quick else args.rounds
-    section_steps(QUICK_SIZES if args.quick else list(SIZES), rounds)
+    if not args.only_process:
+        section_steps(args.sizes or (QUICK_SIZES if args.quick else list(SIZES)), rounds)
     if not (args.quick or args.no_process):
         section_process(max(3, rounds // 2 + 1))
         section_startup(max(3, rounds // 2 + 1))
