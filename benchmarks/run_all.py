@@ -14,7 +14,7 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-SCRIPTS = ("sun_earth", "scaling", "cloth_profile", "cloth")
+SCRIPTS = ("sun_earth", "scaling", "cloth_profile", "cloth", "engine_speed")
 
 
 def main(argv: list[str]) -> int:
