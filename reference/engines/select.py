@@ -17,10 +17,11 @@ ENGINES = ("auto", "numpy", "floats", "fused", "numba")
 # by side on damped cloths: floats / fused = 0.26 at 13 springs, 0.69 at 31, 1.03 at 49).
 FLOAT_FORCES = 40
 FLOAT_PARTICLES = 64
-# numba costs more start-up (importing it, loading its cache) and saves a fixed time per
-# spring-step against fused; on the 19,800-spring cloth it pays from about 1,800 steps
-# (benchmarks/engine_speed.py prints the break-even it measures).
-NUMBA_SPRING_STEPS = 3.5e7
+# numba costs more start-up than fused (importing it and loading its disk cache: about 2.4 s
+# more on a loaded machine, where its import alone took 0.78 s) and saves about half of fused's
+# time per step; on the 19,800-spring cloth, whole processes at 1000 and 5000 steps put the
+# break-even at about 2,500 steps, 4.9e7 spring-steps (benchmarks/engine_speed.py measures it).
+NUMBA_SPRING_STEPS = 5e7
 EXPLICIT = ("explicit-euler", "symplectic-euler")
 
 
