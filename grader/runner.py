@@ -11,6 +11,7 @@ import glob
 import multiprocessing
 import os
 import time
+from pathlib import Path
 
 import numpy as np
 

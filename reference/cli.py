@@ -39,6 +39,9 @@ def _simulate_parser(sub) -> None:
                         "by default that is a warning and the run goes on, only a non-finite state stops it")
     p.add_argument("--max-steps", type=int, default=MAX_STEPS, metavar="N",
                    help=f"refuse a run of more than N steps (default {MAX_STEPS:.0e}: a tiny dt is usually a typo)")
+    p.add_argument("--engine", default="auto", choices=("auto", "numpy", "floats", "fused", "numba"),
+                   help="evaluation path (README, Performance): numpy is the reference as graded; floats, fused "
+                        "and numba give the same trajectory to rounding; auto (default) picks by scene size and run length")
     p.set_defaults(run=_run_simulate)
 
 
@@ -66,8 +69,8 @@ def _run_simulate(args) -> int:
         writer = open_writer(args.output, 2 * spec.num_particles)
     try:
         with progress_bar(settings.steps, enabled=not args.no_progress) as progress:
-            scene, result = simulate_spec(spec, settings, writer=writer, every=args.every, progress=progress,
-                                          stop_on_blowup=args.stop_on_blowup)
+            scene, result = simulate_spec(spec, settings, engine=args.engine, writer=writer, every=args.every,
+                                          progress=progress, stop_on_blowup=args.stop_on_blowup)
     except (SimulationBlowUp, NewtonDidNotConverge) as exc:
         kept = f"; the {writer.written} finite frames before it are in {args.output}" if writer else ""
         print(f"error: {exc}{kept}", file=sys.stderr)
