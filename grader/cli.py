@@ -21,6 +21,9 @@ def add_parsers(sub) -> None:
     p.add_argument("--json", metavar="OUT.json", help="also write Gradescope's results.json")
     p.add_argument("--verbose", "-v", action="store_true", help="list passing checks too")
     p.add_argument("--no-free-run", action="store_true", help="skip the informative free-running comparison")
+    p.add_argument("--sandbox", action="store_true",
+                   help="run the submission's code in the OS sandbox (bubblewrap), as batch does: for a folder "
+                        "that is not your own")
     p.add_argument("--fail-under", type=float, metavar="SCORE",
                    help="exit with status 1 when the total is below SCORE (for a course's CI)")
     p.set_defaults(run=run_grade)
@@ -46,11 +49,14 @@ def run_grade(args) -> int:
         folder = args.submission or str(package.student_template())
         if not os.path.isdir(folder):
             raise SceneError(f"{folder}: no such submission folder (expected a folder with the four .py files)")
-        submission = load_submission(folder)
+        submission = None if args.sandbox else load_submission(folder)
     runs, problems = reference_runs(scenes)
     if not runs:
         raise SceneError(f"{scenes}: no test scenes (test*.xml) found")
-    report = grade(submission, runs, hidden=args.hidden, free_run=not args.no_free_run)
+    if submission is None:
+        report = _grade_sandboxed(folder, runs, scenes, args.hidden)
+    else:
+        report = grade(submission, runs, hidden=args.hidden, free_run=not args.no_free_run)
     report.notes[:0] = problems
     if args.json:
         write_json(report, args.json)
@@ -58,3 +64,30 @@ def run_grade(args) -> int:
     if args.fail_under is not None and report.score < args.fail_under - 1e-9:
         return 1
     return 0
+
+
+def _grade_sandboxed(folder, runs, scenes, hidden: bool):
+    """``--sandbox``: the submission's code in its own bubblewrap sandbox (no free runs there)."""
+    from massspring.reference.scene_file import SceneError
+
+    from massspring.grader.runner import grade
+    from massspring.grader.sandbox import bwrap
+    from massspring.grader.sandbox.integrity import void_tainted
+    from massspring.grader.sandbox.launch import Framework, Limits
+    from massspring.grader.sandbox.remote import RemoteEvaluator, RemoteSubmission
+
+    if bwrap.available() is None:
+        raise SceneError(f"--sandbox needs bubblewrap, which cannot start a sandbox here: {bwrap.INSTALL_HINT}")
+    framework = Framework()
+    try:
+        session = RemoteSubmission(Path(folder).resolve(), framework, Limits(), budget=600.0, slot=0,
+                                   private_roots=[str(package.root()), str(Path(scenes).resolve())], os_sandbox=True)
+        try:
+            report = grade(session.start(), runs, hidden=hidden, free_run=False, evaluator=RemoteEvaluator(session))
+        finally:
+            session.close()
+        void_tainted(report, session.tainted)
+        report.notes += [f"{status}: {reason}" for status, reason in session.incidents]
+        return report
+    finally:
+        framework.close()

@@ -3,8 +3,9 @@
 The main process computes (or loads) the reference runs once, then forks one trusted
 grading process per submission, ``jobs`` at a time. Each stages the submission into a
 private folder (grader.archive), starts its sandboxed worker (grader.remote, grader.sandbox)
-and runs the same checks as ``massspring grade`` against it; it writes OUTDIR/<id>/results.json
-and feedback.md atomically and hands its gradebook row back. The main process rewrites
+and runs the same checks as ``massspring grade`` against it; it writes
+OUTDIR/students/<id>/results.json and feedback.md atomically (a folder of their own, so no id
+can collide with the gradebook) and hands its gradebook row back. The main process rewrites
 OUTDIR/gradebook.csv atomically after every row, so killing the batch loses no finished
 result, and running the same command again grades only what is missing (``--force``: all;
 ``--only ID``: that one). Scenes not byte-identical to a public (bundled) scene are hidden:
@@ -34,11 +35,17 @@ from massspring.grader.status import TIMED_OUT
 from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
     write_json_data, write_text
 from massspring.reference import package
+from massspring.grader.sandbox import bwrap
+from massspring.grader.sandbox.integrity import void_tainted
 from massspring.grader.sandbox.launch import Framework, Limits, _set_parent_death_signal, remove_tree
 from massspring.reference.contract import FILES
 from massspring.grader.worker.submission import Submission
 
-RESULTS, FEEDBACK, GRADEBOOK = "results.json", "feedback.md", "gradebook.csv"
+RESULTS, FEEDBACK, GRADEBOOK, STUDENTS = "results.json", "feedback.md", "gradebook.csv", "students"
+NO_OS_SANDBOX = ("without the OS sandbox (--no-os-sandbox) the only walls are resource limits, a user id of its "
+                 "own when run as root, and Python-level rules inside the submission's own interpreter: the "
+                 "solution, the class folder and the network stay on its file system, and code that gets past "
+                 "the Python rules can read what its user can read, connect out, and fill the disk")
 PARENT_MARGIN = 120.0  # seconds past --timeout before a stuck grading process is killed
 
 
@@ -55,6 +62,7 @@ class BatchOptions:
     progress: bool | None = None  # None: a bar on a terminal, a line per submission otherwise
     public_scenes: Path | None = None  # scenes identical to one of these are not hidden
     cluster: str | None = None  # a dask.distributed scheduler's address: grade there (grader.cluster)
+    os_sandbox: bool = True  # every submission inside bubblewrap (grader.sandbox.bwrap); False: --no-os-sandbox
 
 
 class _Terminated(BaseException):
@@ -114,8 +122,13 @@ def grade_entry(entry: archive.Entry, slot: int, ctx: _Context) -> dict:
     return row
 
 
+def student_folder(outdir, sid: str) -> Path:
+    """Where one submission's results.json and feedback.md go: apart from the batch's own files."""
+    return Path(outdir) / STUDENTS / sid
+
+
 def write_outputs(outdir: Path, sid: str, data: dict, feedback: str) -> None:
-    out = Path(outdir) / sid
+    out = student_folder(outdir, sid)
     out.mkdir(parents=True, exist_ok=True)
     write_json_data(data, out / RESULTS)
     write_text(feedback, out / FEEDBACK)
@@ -145,7 +158,7 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
                     data, not_gradable_markdown(entry.id, reason))
         session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
                                    budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
-                                   parent_dir=ctx.work_root)
+                                   parent_dir=ctx.work_root, os_sandbox=ctx.options.os_sandbox)
         try:
             try:
                 submission = session.start()
@@ -154,6 +167,7 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
             report = grade(submission, ctx.runs, free_run=False, evaluator=RemoteEvaluator(session))
         finally:
             session.close()
+        void_tainted(report, session.tainted)  # no points for a part that tried a refused operation
         report.submission = entry.id
         status, reason = gradebook.status_of(session.incidents + _outcome_incidents(report))
         data = to_gradescope(report)
@@ -180,7 +194,7 @@ def _child(entry, slot, conn, ctx) -> None:
     except _Terminated:
         os._exit(1)
     except BaseException as exc:  # a grader bug: say so in the row, and grade it again next time
-        row = gradebook.make_row(entry.id, {}, gradebook.CRASHED, f"internal grader error: {type(exc).__name__}: {exc}", 0.0)
+        row = gradebook.make_row(entry.id, {}, gradebook.ERROR, f"internal grader error: {type(exc).__name__}: {exc}", 0.0)
     try:
         conn.send(row)
     finally:
@@ -195,7 +209,7 @@ def _finished(entry: archive.Entry, rows: dict, outdir: Path, grading: str) -> b
     if row is None or row.get("reason", "").startswith("internal grader error"):
         return False
     try:
-        extra = json.loads((outdir / entry.id / RESULTS).read_text()).get("extra_data", {})
+        extra = json.loads((student_folder(outdir, entry.id) / RESULTS).read_text()).get("extra_data", {})
     except (OSError, ValueError, AttributeError):
         return False
     return extra.get("digest") == archive.content_digest(entry) and extra.get("grading") == grading
@@ -255,6 +269,12 @@ def run_batch(options: BatchOptions) -> int:
     entries, notes = archive.discover(options.submissions)
     for note in notes:
         print(f"note: {note}", file=sys.stderr)
+    if options.os_sandbox and not options.cluster and bwrap.available() is None:
+        raise ValueError(f"refusing to grade untrusted code without the OS sandbox: bubblewrap (bwrap) is not "
+                         f"installed or cannot start a sandbox here; {bwrap.INSTALL_HINT}, or pass --no-os-sandbox "
+                         f"knowing that {NO_OS_SANDBOX}")
+    if not options.os_sandbox:
+        print(f"warning: {NO_OS_SANDBOX}", file=sys.stderr)
     ids = {e.id for e in entries}
     unknown = [i for i in options.only if i not in ids]
     if unknown:
@@ -386,7 +406,7 @@ def _schedule(todo: list, jobs: int, ctx: _Context):
                 del running[sentinel]
                 free.append(slot)
                 if row is None:
-                    row = gradebook.make_row(entry.id, {}, gradebook.CRASHED,
+                    row = gradebook.make_row(entry.id, {}, gradebook.ERROR,
                                              f"internal grader error: the grading process ended with {process.exitcode}",
                                              now - started)
                 yield row

@@ -20,8 +20,8 @@ def add_parsers(sub) -> None:
         "batch", help="grade a whole class, each submission in a sandbox",
         description="Grade every submission in SUBMISSIONS (one folder or one .zip per student; the identifier is "
                     "the folder or zip name) in its own sandboxed process. Writes OUTDIR/gradebook.csv (one row per "
-                    "submission: id, total, a column per part, status, seconds, reason), OUTDIR/<id>/results.json "
-                    "(Gradescope's schema) and OUTDIR/<id>/feedback.md, each as soon as it is finished. Running the "
+                    "submission: id, total, a column per part, status, seconds, reason), OUTDIR/students/<id>/results.json "
+                    "(Gradescope's schema) and OUTDIR/students/<id>/feedback.md, each as soon as it is finished. Running the "
                     "same command again grades only what is missing. Scenes that are not byte-identical to a public "
                     "scene are hidden: their feedback never shows a reference state.")
     p.add_argument("submissions", metavar="SUBMISSIONS", help="folder of submissions (folders and/or .zip files)")
@@ -37,6 +37,10 @@ def add_parsers(sub) -> None:
     p.add_argument("--only", action="append", default=[], metavar="ID",
                    help="grade only this submission, even if already graded (repeatable)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar: one line per submission")
+    p.add_argument("--no-os-sandbox", action="store_true",
+                   help="grade without bubblewrap (which batch otherwise requires): the submission's code then "
+                        "sees the machine's files and network, held back only by resource limits, its own user "
+                        "id (as root) and Python-level rules it runs beside; for trusted code only")
     p.add_argument("--cluster", metavar="ADDRESS",
                    help="grade on the dask.distributed cluster whose scheduler is at ADDRESS (e.g. tcp://host:8786; "
                         "needs the extra: pip install \".[cluster]\"); --jobs is then ignored")
@@ -94,7 +98,8 @@ def run_batch(args) -> int:
                            scenes=_folder(args.scenes or str(public), "scenes"), jobs=args.jobs,
                            timeout=args.timeout, memory_mb=args.memory, force=args.force, only=tuple(args.only),
                            progress=False if args.no_progress else None,
-                           public_scenes=public if public.is_dir() else None, cluster=args.cluster)
+                           public_scenes=public if public.is_dir() else None, cluster=args.cluster,
+                           os_sandbox=not args.no_os_sandbox)
     try:
         return batch(options)
     except ValueError as exc:

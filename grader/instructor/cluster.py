@@ -154,7 +154,7 @@ def schedule(todo: list, runs: list, options: batch.BatchOptions, grading: str):
             try:
                 result = future.result()
             except Exception as exc:  # retries used up, or its workers kept dying
-                row = gradebook.make_row(entry.id, {}, gradebook.CRASHED,
+                row = gradebook.make_row(entry.id, {}, gradebook.ERROR,
                                          f"internal grader error: {type(exc).__name__}: {exc}", 0.0)
             else:
                 batch.write_outputs(options.outdir, entry.id, result["results"], result["feedback"])

@@ -7,6 +7,11 @@ refuses), integrity (it tried to use the reference solution or files that are no
 not-gradable (the archive itself was unusable). ``reason`` says why in one line. Rows are
 sorted by id, so an interrupted-and-resumed batch writes the same file as an uninterrupted one
 (apart from the seconds).
+
+Any id round-trips (``id_cell`` / ``id_of``): one that a spreadsheet would read as a formula
+(starting with = + - @, a tab or a carriage return) or that starts with the quote used to defuse
+those is written with one more leading quote, which ``read`` takes off; commas, quotes and line
+breaks are the csv module's to quote; names that are not valid UTF-8 keep their bytes.
 """
 from __future__ import annotations
 
@@ -39,6 +44,18 @@ def cell(text: str) -> str:
     return "'" + text if text[:1] in ("=", "+", "-", "@", "\t", "\r") else text
 
 
+FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+
+
+def id_cell(sid: str) -> str:
+    """An id as written in the CSV: never a formula, and ``id_of`` gives it back exactly."""
+    return "'" + sid if sid[:1] in (*FORMULA_START, "'") else sid
+
+
+def id_of(text: str) -> str:
+    return text[1:] if text[:1] == "'" else text
+
+
 def make_row(sid: str, scores: dict, status: str, reason: str, seconds: float) -> dict:
     row = {"id": sid, "total": f"{sum(scores.values()):.2f}", "status": status, "seconds": f"{seconds:.1f}",
            "reason": cell(reason)}
@@ -50,13 +67,17 @@ def make_row(sid: str, scores: dict, status: str, reason: str, seconds: float) -
 def read(path) -> dict[str, dict]:
     """id -> row of an existing gradebook (empty if there is none or it is unreadable)."""
     try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError):
+        with open(path, encoding="utf-8", errors="surrogateescape", newline="") as f:
+            text = f.read()
+    except OSError:
         return {}
     rows = {}
-    for row in csv.DictReader(io.StringIO(text)):
-        if row.get("id") and row.get("status") in STATUSES:
-            rows[row["id"]] = {c: row.get(c, "") for c in COLUMNS}
+    try:
+        for row in csv.DictReader(io.StringIO(text, newline="")):
+            if row.get("id") and row.get("status") in STATUSES:
+                rows[id_of(row["id"])] = {c: row.get(c, "") or "" for c in COLUMNS} | {"id": id_of(row["id"])}
+    except csv.Error:
+        return {}
     return rows
 
 
@@ -67,7 +88,8 @@ def write(path, rows: dict[str, dict]) -> None:
     writer = csv.DictWriter(out, fieldnames=COLUMNS, lineterminator="\n")
     writer.writeheader()
     for sid in sorted(rows):
-        writer.writerow({c: rows[sid].get(c, "") for c in COLUMNS})
+        writer.writerow({c: rows[sid].get(c, "") for c in COLUMNS} | {"id": id_cell(sid)})
     tmp = path.with_name(f".{path.name}.{os.getpid()}.partial")
-    tmp.write_text(out.getvalue(), encoding="utf-8")
+    with open(tmp, "w", encoding="utf-8", errors="surrogateescape", newline="") as f:
+        f.write(out.getvalue())
     os.replace(tmp, path)

@@ -8,7 +8,8 @@ each with its stored reference data. A scene is hidden unless byte-identical to 
 
 ``python -m massspring.grader.instructor.gradescope --root ROOT`` (what run_autograder runs, ROOT from
 $AUTOGRADER_ROOT, default /autograder) grades ROOT/submission in the same sandbox as
-``massspring batch`` and writes ROOT/results/results.json. The submission's code never runs
+``massspring batch`` (inside bubblewrap, which setup.sh installs, wherever the container lets it
+run; otherwise with the other walls and a note in the output) and writes ROOT/results/results.json. The submission's code never runs
 in this process, so it cannot write that file itself; run_autograder also makes ROOT/source
 (the scenes and stored data) unreadable to anyone but root, and the sandbox user is not root.
 """
@@ -26,7 +27,7 @@ SETUP_SH = """#!/usr/bin/env bash
 # Gradescope runs this once, as root, when the autograder image is built.
 set -euo pipefail
 apt-get update -qq
-apt-get install -y -qq --no-install-recommends python3 python3-pip python3-venv >/dev/null
+apt-get install -y -qq --no-install-recommends python3 python3-pip python3-venv bubblewrap >/dev/null
 python3 -m pip install --break-system-packages -q {deps} 2>/dev/null || python3 -m pip install -q {deps}
 """
 
@@ -84,8 +85,9 @@ def build_autograder(outzip: Path, public: Path, hidden: Path | None, timeout: f
 def grade_gradescope(root: Path) -> dict:
     """Grade ROOT/submission against the scenes in ROOT/source; write ROOT/results/results.json."""
     from massspring.grader.instructor import archive
-    from massspring.grader.instructor.batch import BatchOptions, _Context, grade_entry, load_runs
+    from massspring.grader.instructor.batch import BatchOptions, _Context, grade_entry, load_runs, student_folder
     from massspring.grader.runner import reference_runs
+    from massspring.grader.sandbox import bwrap
     from massspring.grader.sandbox.launch import Framework, remove_tree
 
     source = root / "source" / "massspring"
@@ -110,13 +112,16 @@ def grade_gradescope(root: Path) -> dict:
         outdir = work_root / "stage" / "out"
         options = BatchOptions(submissions=root / "submission", outdir=outdir, scenes=source / "assets",
                                jobs=1, timeout=float(config.get("timeout", 600)),
-                               memory_mb=int(config.get("memory_mb", 1024)))
+                               memory_mb=int(config.get("memory_mb", 1024)),
+                               os_sandbox=bwrap.available() is not None)
         framework = Framework(work_root / "framework")
         private = [root / "source", root / "results", root / "submission", work_root]
         ctx = _Context(runs, framework, options, [str(Path(p).resolve()) for p in private], work_root)
         entry = archive.Entry("submission", root / "submission", "folder")
         row = grade_entry(entry, 0, ctx)
-        data = json.loads((outdir / "submission" / "results.json").read_text())
+        data = json.loads((student_folder(outdir, "submission") / "results.json").read_text())
+        if not options.os_sandbox:  # the container cannot run bubblewrap: say what that means
+            problems = [*problems, "note: graded without the OS sandbox (bubblewrap cannot run in this container)"]
         if problems:
             data["output"] = data.get("output", "") + "\n" + "\n".join(problems)
         from massspring.grader.report.render import write_json_data

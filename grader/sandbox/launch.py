@@ -14,7 +14,14 @@ with:
   user cannot read), so files of other submissions (in root-only 0700 folders) and of the
   grader cannot be opened at all, and "kill every process of this user" is exact;
   when the grader is not root, grader.confine's Python-level rules are the only wall.
-- a scrubbed environment (PATH, LANG, HOME/TMPDIR pointing into its folder, one BLAS thread).
+- a scrubbed environment (PATH, LANG, HOME/TMPDIR pointing into its folder, one BLAS thread);
+- with ``os_sandbox`` (the default wherever bubblewrap works), inside grader.sandbox.bwrap's
+  namespaces: only the Python runtime, numpy and the framework visible, read-only; its own
+  folder a tmpfs of ``Limits.disk_mb``; no network; its own PID namespace.
+
+Besides the request and reply pipes the worker gets a third, write-only one: the rules in
+grader.worker.confine write each refused operation to it at once (the grader reads it after
+every reply), so a submission cannot take a record back once it is made.
 """
 from __future__ import annotations
 
@@ -31,9 +38,10 @@ from pathlib import Path
 
 import numpy as np
 
+from massspring.grader.sandbox import bwrap
 from massspring.reference import package
 BOOT = """import sys
-sys.path[:0] = [{framework!r}] + sys.argv[3:]
+sys.path[:0] = [{framework!r}] + sys.argv[4:]
 from massspring.grader.worker.loop import main
 sys.exit(main(sys.argv))
 """
@@ -89,6 +97,7 @@ class Limits:
     file_mb: int = 16  # largest file it may write (its captured stdout and stderr included)
     open_files: int = 256
     processes: int = 32  # RLIMIT_NPROC for a sandbox user of its own
+    disk_mb: int = 64  # what it may write in its own folder (the OS sandbox's tmpfs; a Python-level check otherwise)
 
 
 class Framework:
@@ -188,31 +197,47 @@ class Worker:
     stderr_path: Path
     uid: int | None
     started: float
+    events: int = -1  # fd the grader reads the worker's refused operations from
 
     def alive(self) -> bool:
         return self.process.poll() is None
 
 
-def spawn(framework: Framework, work_dir: str, capture_dir: str, limits: Limits, uid: int | None) -> Worker:
-    """Start a worker in ``work_dir``; its stdout/stderr go to files in ``capture_dir``."""
+def spawn(framework: Framework, work_dir: str, capture_dir: str, limits: Limits, uid: int | None,
+          os_sandbox: bool = False) -> Worker:
+    """Start a worker in ``work_dir``; its stdout/stderr go to files in ``capture_dir``.
+
+    ``os_sandbox``: inside bubblewrap (grader.sandbox.bwrap), which must be available."""
     req_r, req_w = os.pipe()
     rep_r, rep_w = os.pipe()
+    ev_r, ev_w = os.pipe()
+    os.set_blocking(ev_r, False)
+    os.set_blocking(ev_w, False)  # a full record pipe never blocks the worker
     out_path, err_path = Path(capture_dir) / "stdout.txt", Path(capture_dir) / "stderr.txt"
     nproc = limits.processes if uid is not None else (0 if is_root() else _count_own_tasks() + limits.processes)
-    argv = [sys.executable, "-I", "-S", "-B", str(framework.root / "boot.py"), str(req_r), str(rep_w),
+    python = bwrap.python_executable() if os_sandbox else sys.executable
+    argv = [python, "-I", "-S", "-B", str(framework.root / "boot.py"), str(req_r), str(rep_w), str(ev_w),
             *python_paths()]
+    if os_sandbox:
+        tool = bwrap.available()
+        if tool is None:
+            raise RuntimeError(f"the OS sandbox needs bubblewrap: {bwrap.INSTALL_HINT}")
+        argv = bwrap.command(tool, str(framework.root), work_dir, limits.disk_mb << 20,
+                             hidden=(package.root(), package.solution()), drop_to_user=uid is not None) + argv
     with open(out_path, "ab") as out, open(err_path, "ab") as err:
         process = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=out, stderr=err, cwd=work_dir,
-                                   env=scrubbed_environment(work_dir), pass_fds=(req_r, rep_w), close_fds=True,
+                                   env=scrubbed_environment(work_dir), pass_fds=(req_r, rep_w, ev_w), close_fds=True,
                                    preexec_fn=_limit_child(limits, nproc))
-    os.close(req_r)
-    os.close(rep_w)
-    return Worker(process, req_w, rep_r, out_path, err_path, uid, time.monotonic())
+    for fd in (req_r, rep_w, ev_w):
+        os.close(fd)
+    return Worker(process, req_w, rep_r, out_path, err_path, uid, time.monotonic(), ev_r)
 
 
 def kill(worker: Worker) -> None:
     """End the worker, its process group, and (as root) every process of its sandbox user."""
-    for fd in (worker.to_worker, worker.from_worker):
+    for fd in (worker.to_worker, worker.from_worker, worker.events):
+        if fd < 0:
+            continue
         try:
             os.close(fd)
         except OSError:

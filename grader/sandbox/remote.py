@@ -12,10 +12,18 @@ ending, hanging past its budget or sending garbage becomes guard.SubmissionProce
 crashed or timed-out check, after which the component's other checks are not run), and the
 worker is restarted for the next component. Each incident (integrity, out-of-memory,
 timeout, crashed) is recorded for the gradebook's status column.
+
+Everything the worker sends is checked for shape (``valid_reply``) before it is used: a message
+that is not what the protocol says is the submission's ``crashed`` ("sent malformed data"),
+never the student's exception or a grader error. The worker's refusals arrive on their own
+pipe (grader.worker.confine); each makes an ``integrity`` incident and *taints* the part it
+came from (the file named in its file:line, else the part being graded), which gets no points
+(grader.sandbox.integrity).
 """
 from __future__ import annotations
 
 import errno
+import json
 import os
 import select
 import signal
@@ -30,6 +38,7 @@ from massspring.grader.worker.check_scene import CheckScene
 from massspring.grader.worker.evaluate import OFF_FRAME, RAISED, STATE, Failure
 from massspring.grader.checks.guard import StudentBaseException, SubmissionProcessError
 from massspring.grader.worker.protocol import ProtocolError, pack, unpack_from
+from massspring.grader.sandbox import bwrap
 from massspring.grader.sandbox.launch import Framework, Limits, UserLease, is_root, kill, prepare_work_dir, read_capped, remove_tree, spawn
 from massspring.grader.worker.submission import CappedText, Submission
 from massspring.reference.contract import BY_NAME, FILES
@@ -39,6 +48,9 @@ from massspring.grader.status import CRASHED, INTEGRITY, OUT_OF_MEMORY, TIMED_OU
 LOAD_LIMIT = 10.0  # seconds to import one file
 START_LIMIT = 30.0  # seconds for the worker to start (numpy import) before loading files
 MAX_STARTS = 12  # worker (re)starts per submission before the rest is not run
+RECORDS_LIMIT = 256 << 10  # bytes of refusal records read per submission
+FAMILIES = frozenset({"notimplemented", "recursion", "memory", "exit", "interrupt", "offframe", "exception", "base", ""})
+COMPONENT_OF_FILE = {filename: component for component, filename in FILES.items()}
 
 
 class _Deadline(Exception):
@@ -105,7 +117,7 @@ class RemoteSubmission:
     """One submission graded through a sandboxed worker (restarted when it fails)."""
 
     def __init__(self, folder, framework: Framework, limits: Limits | None = None, budget: float = 300.0,
-                 slot: int | None = None, private_roots=(), parent_dir=None):
+                 slot: int | None = None, private_roots=(), parent_dir=None, os_sandbox: bool = False):
         self.folder = Path(folder)
         self.framework = framework
         self.limits = limits or Limits()
@@ -117,6 +129,11 @@ class RemoteSubmission:
         self.uid = self.lease.uid if self.lease else None
         self.private_roots = [str(p) for p in private_roots]
         self.incidents: list[tuple[str, str]] = []
+        self.os_sandbox = os_sandbox
+        self.tainted: dict[str, str] = {}  # component -> the first refused operation in it
+        self.current = ""  # the component whose code runs now (a refusal without file:line is its)
+        self._records = bytearray()
+        self._records_read = 0
         self.generation = 0
         self.starts = 0
         self.worker = None
@@ -137,13 +154,36 @@ class RemoteSubmission:
         if (status, reason) not in self.incidents and len(self.incidents) < 100:
             self.incidents.append((status, reason))
 
-    def _events(self, events) -> None:
-        for e in events or []:
-            if not isinstance(e, dict):
-                continue
-            where = f" ({e.get('where')})" if e.get("where") else ""
-            what = f"{e.get('what', '')}{where}"[:600]
-            self.incident(INTEGRITY if e.get("kind") == "integrity" else CRASHED, what)
+    def drain_records(self) -> None:
+        """Read the worker's refusal records (one JSON line each); each is an integrity incident."""
+        fd = self.worker.events if self.worker is not None else -1
+        while fd >= 0 and self._records_read < RECORDS_LIMIT:
+            try:
+                chunk = os.read(fd, 1 << 16)
+            except (BlockingIOError, InterruptedError):
+                break
+            except OSError:
+                break
+            if not chunk:
+                break
+            self._records_read += len(chunk)
+            self._records += chunk
+        *lines, rest = bytes(self._records).split(b"\n")
+        self._records = bytearray(rest[:4096])
+        for line in lines:
+            self._record(line)
+
+    def _record(self, line: bytes) -> None:
+        try:
+            e = json.loads(line.decode("utf-8"))
+            what, where = str(e["what"])[:500], str(e.get("where", ""))[:200]
+        except (ValueError, KeyError, TypeError, UnicodeDecodeError, RecursionError, AttributeError):
+            what, where = "wrote something else than the grader's records to the grader's record pipe", ""
+        component = COMPONENT_OF_FILE.get(where.split(" line ")[0], self.current)
+        reason = f"{component + ': ' if component else ''}{what}{f' ({where})' if where else ''}"
+        self.incident(INTEGRITY, reason)
+        for c in ([component] if component else list(FILES)):
+            self.tainted.setdefault(c, reason)
 
     # -- worker lifecycle -----------------------------------------------------------
     def start(self) -> Submission:
@@ -169,28 +209,32 @@ class RemoteSubmission:
             self.starts += 1
             self.generation += 1
             limits = Limits(**{**self.limits.__dict__, "cpu_seconds": max(1.0, self.deadline - time.monotonic()) + 2})
-            self.worker = spawn(self.framework, self.work_dir, self.capture_dir, limits, self.uid)
+            self.worker = spawn(self.framework, self.work_dir, self.capture_dir, limits, self.uid, self.os_sandbox)
             self.pipe = _Pipe(self.worker.from_worker, self.worker.to_worker)
             loading = None
             try:
                 self._send({"op": "hello", "student_dir": self.student_dir, "work_dir": self.work_dir,
                             "framework_dir": str(self.framework.root), "uid": self.uid, "gid": self.uid,
-                            "private": self.private_roots, "skip": sorted(self.skip)}, START_LIMIT)
+                            "private": self.private_roots, "skip": sorted(self.skip), "disk_mb": self.limits.disk_mb,
+                            "copy_from": bwrap.ORIGINAL if self.os_sandbox else None}, START_LIMIT)
                 limit = START_LIMIT
                 while True:
                     message = self._receive(limit)
-                    self._events(message.get("events"))
+                    self.drain_records()
                     op = message.get("op")
-                    if op == "loading":
-                        loading, limit = str(message.get("component")), LOAD_LIMIT
-                    elif op == "loaded":
+                    if op == "loading" and message.get("component") in FILES:
+                        loading, limit = message["component"], LOAD_LIMIT
+                        self.current = loading
+                    elif op == "loaded" and valid_loaded(message):
                         self._loaded(message)
                         loading, limit = None, START_LIMIT
                     elif op == "ready":
+                        self.current = ""
                         return
                     else:
                         raise ProtocolError("unexpected message while loading")
             except (_Deadline, EOFError, OSError, ProtocolError) as exc:
+                self.drain_records()
                 timed_out = isinstance(exc, _Deadline)
                 reason = self._ended_reason() if not timed_out else ""
                 detail = read_capped(self.worker.stderr_path, 1500)
@@ -259,6 +303,7 @@ class RemoteSubmission:
 
     def _kill(self) -> None:
         if self.worker is not None:
+            self.drain_records()
             kill(self.worker)
             self.worker = None
             self.pipe = None
@@ -276,6 +321,7 @@ class RemoteSubmission:
                 self._send({"op": "bye"}, 1.0)
             except BaseException:
                 pass
+            self.drain_records()
         self._kill()
         if self.lease is not None:
             self.lease.release()
@@ -307,20 +353,26 @@ class RemoteSubmission:
         message["free"], self._free = self._free, []
         message["free_scenes"], self._free_scenes = self._free_scenes, []
         message["close"], self._closed_sessions = self._closed_sessions, []
+        self.current = who.split(".")[0].split(" ")[0]
         try:
             self._send(message, float("inf"))
             reply = self._receive(float("inf"), size)
+            self.drain_records()
+            if not valid_reply(reply):
+                raise ProtocolError("a reply of the wrong shape")
         except _Deadline:
             self._over_budget()
         except (EOFError, OSError) as exc:
             if isinstance(exc, OSError) and exc.errno not in (errno.EPIPE, errno.EBADF, None):
                 raise
+            self.drain_records()
             status, text = self._ended_reason()
             self._kill()
             reason = f"{who}: the grading process ended ({text}); it was restarted for the other parts"
             self.incident(status, reason)
             raise SubmissionProcessError(TIMED_OUT if status == TIMEOUT else CRASHED, reason) from None
         except ProtocolError as exc:
+            self.drain_records()
             self._kill()
             reason = f"{who}: the grading process sent malformed data ({exc})"
             self.incident(CRASHED, reason)
@@ -328,7 +380,6 @@ class RemoteSubmission:
         except BaseException:  # a check's time limit (guard.CheckTimeout): the worker is mid-call
             self._kill()
             raise
-        self._events(reply.get("events"))
         self._print(reply)
         if reply.get("internal"):
             self._kill()
@@ -377,6 +428,35 @@ class RemoteSubmission:
             return {"scene": self.scene_ref(a), "x": a.x, "v": a.v, "m": a.m, "fixed": a.fixed,
                     "springs": [list(s) for s in a.springs], "drag": a.drag}
         return a
+
+
+def _info_ok(info) -> bool:
+    return (isinstance(info, dict) and all(isinstance(info.get(k, ""), str) for k in ("type", "message", "where"))
+            and info.get("family", "") in FAMILIES)
+
+
+def valid_loaded(m: dict) -> bool:
+    return (m.get("component") in FILES and isinstance(m.get("ok"), bool)
+            and all(isinstance(m.get(k, ""), str) for k in ("error", "output", "family")))
+
+
+def valid_reply(r: dict) -> bool:
+    """A reply as the worker sends it: the right types where the grader reads them."""
+    if not isinstance(r.get("ok"), bool) or not isinstance(r.get("output", ""), str):
+        return False
+    if not isinstance(r.get("dropped", 0), int) or not isinstance(r.get("internal", ""), str):
+        return False
+    if not r["ok"] and not r.get("internal") and not _info_ok(r.get("error")):
+        return False
+    if "session" in r and not (isinstance(r["session"], int) and not isinstance(r["session"], bool)):
+        return False
+    if not isinstance(r.get("after", []), (list, type(None))) or not isinstance(r.get("scene", {}), (dict, type(None))):
+        return False
+    value_is_arg = r.get("value_is_arg")
+    failure = r.get("failure")
+    if failure is not None and not (isinstance(failure, dict) and (failure.get("exc") is None or _info_ok(failure["exc"]))):
+        return False
+    return value_is_arg is None or (isinstance(value_is_arg, int) and not isinstance(value_is_arg, bool))
 
 
 class RemoteObject:
@@ -516,7 +596,7 @@ class RemoteEvaluator:
                                       "params": force_params(run.spec, component), "m": masses(run.spec)[0]}, who)
         if not reply.get("ok"):
             self.session.raise_student(reply.get("error"), who)
-        return _RemoteForceFrames(self.session, int(reply["session"]), "force", run.x.shape[1], who)
+        return _RemoteForceFrames(self.session, self.session_of(reply, who), "force", run.x.shape[1], who)
 
     def integrator(self, run):
         from massspring.reference.simulation import settings_for
@@ -527,4 +607,14 @@ class RemoteEvaluator:
                                       "dt": settings_for(run.spec).dt}, who)
         if not reply.get("ok"):
             self.session.raise_student(reply.get("error"), who)
-        return _RemoteIntegratorFrames(self.session, int(reply["session"]), "integrator", run.x.shape[1], who)
+        return _RemoteIntegratorFrames(self.session, self.session_of(reply, who), "integrator", run.x.shape[1], who)
+
+    def session_of(self, reply: dict, who: str) -> int:
+        ref = reply.get("session")
+        if isinstance(ref, int) and not isinstance(ref, bool):
+            return ref
+        s = self.session
+        s._kill()
+        reason = f"{who}: the grading process sent malformed data (no session)"
+        s.incident(CRASHED, reason)
+        raise SubmissionProcessError(CRASHED, reason)

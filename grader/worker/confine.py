@@ -1,170 +1,273 @@
-"""Rules inside the sandbox worker, enforced before any student code runs.
+"""Rules inside the sandbox worker, enforced before any student code runs: the second wall.
 
-- An import hook (first on ``sys.meta_path``) refuses the reference solution's modules
-  (``massspring.reference.solution`` and ``components``, which imports it); the worker's
-  framework copy does not contain them anyway. An attempt from a student file is recorded.
-- An audit hook (PEP 578) refuses, and records: reading anything under the grader's private
-  folders (the repository, the submissions, the output, the scenes and stored data), writing
-  anywhere but the worker's own folder, symlinks and hard links, ctypes, starting processes,
-  sockets, signals to other processes, and raising resource limits.
+The first wall is the operating system (grader.sandbox.bwrap: the solution, the class and the
+network are simply not there; a user of its own; resource limits). These rules exist to turn an
+attempt into a clear record, "tried to start a process (os.fork) at spring_force.py line 12",
+which the grader makes an ``integrity`` row with no points for that part. Where the OS
+sandbox is off (``--no-os-sandbox``) they are the only wall, and they say so in the README.
 
-These are Python-level rules, a second wall: the first is the operating system (when the
-grader runs as root the worker runs as its own unprivileged user, in its own session, with
-resource limits; see grader.sandbox). Records go back to the grader with every reply, which
-turns them into the gradebook's ``integrity`` (cheating) or ``crashed`` (refused) status.
+An audit hook (PEP 578) refuses and records: reading outside the submission's own folder, the
+framework and the Python runtime (always: the grader's private folders and /proc of other
+processes), writing outside its own folder or past the disk quota, opening a folder outside
+its own as a descriptor (``os.open(rel, dir_fd=...)`` would pass a relative path the hook
+cannot place), links, ctypes, starting processes, signals to other processes, sockets,
+raising resource limits, reaching the grader's objects (``gc.get_objects`` and friends,
+``sys._getframe`` into the grader's frames). An import hook refuses the reference solution.
+
+Hardening: the hook is a closure over values taken when it is made (the functions it calls,
+the folders, the record function), so replacing ``os.path.realpath`` or ``builtins.isinstance``
+or a global of this module changes nothing, and no object a submission can reach holds it.
+Each record is written at once to a pipe only the grader reads: it cannot be taken back.
 """
 from __future__ import annotations
 
+import json
 import os
+import posix
+import stat
 import sys
 
 SOLUTION_PACKAGE = "massspring.reference.solution"
 PROTECTED_MODULES = frozenset({SOLUTION_PACKAGE, "massspring.reference.components"})  # and SOLUTION_PACKAGE.*
-from massspring.grader.status import INTEGRITY, REFUSED
-_WRITE_FLAGS = os.O_WRONLY | os.O_RDWR | os.O_CREAT | os.O_TRUNC | os.O_APPEND
-_READ_EVENTS = frozenset({"os.listdir", "os.scandir", "glob.glob", "glob.glob/2", "os.chdir"})
-_WRITE_EVENTS = frozenset({"os.mkdir", "os.remove", "os.rmdir", "os.rename", "os.chmod", "os.chown",
-                           "os.truncate", "os.utime", "os.chflags", "os.lchflags", "os.mkfifo", "os.mknod",
-                           "shutil.rmtree"})
-_PROCESS_EVENTS = frozenset({"os.fork", "os.forkpty", "os.system", "os.exec", "os.posix_spawn", "os.spawn",
-                             "subprocess.Popen", "os.startfile", "pty.spawn"})
-_SIGNAL_EVENTS = frozenset({"os.kill", "os.killpg", "signal.pthread_kill", "os.pidfd_open"})
-_LIMIT_EVENTS = frozenset({"resource.setrlimit", "resource.prlimit"})
+from massspring.grader.status import INTEGRITY, REFUSED  # noqa: E402,F401  (REFUSED: a nuisance, not cheating)
+
+IMPORT_EVENT = "massspring.import_solution"  # raised by the import hook, recorded by the audit hook
+WRITE_FLAGS = os.O_WRONLY | os.O_RDWR | os.O_CREAT | os.O_TRUNC | os.O_APPEND
+READ_EVENTS = frozenset({"os.listdir", "os.scandir", "glob.glob", "glob.glob/2", "os.chdir"})
+WRITE_EVENTS = frozenset({"os.mkdir", "os.remove", "os.rmdir", "os.rename", "os.chmod", "os.chown",
+                          "os.truncate", "os.utime", "os.chflags", "os.lchflags", "os.mkfifo", "os.mknod",
+                          "shutil.rmtree"})
+PROCESS_EVENTS = frozenset({"os.fork", "os.forkpty", "os.system", "os.exec", "os.posix_spawn", "os.spawn",
+                            "subprocess.Popen", "os.startfile", "pty.spawn"})
+GC_EVENTS = frozenset({"gc.get_objects", "gc.get_referrers", "gc.get_referents"})
+LIMIT_EVENTS = frozenset({"resource.setrlimit", "resource.prlimit"})
 MAX_WRITES = 200  # files a submission may open for writing in its own folder
+MAX_RECORDS = 50
+SYSTEM_READABLE = ("/usr", "/lib", "/lib64", "/lib32", "/etc/localtime", "/etc/ld.so.cache", "/dev/null",
+                   "/dev/zero", "/dev/urandom", "/dev/random", "/proc/self", "/proc/thread-self", "/sys/devices/system/cpu")
 
 
-class Confinement:
-    """The worker's rules and what was refused (``take_events`` hands them to the reply)."""
+def make_rules(student_dir: str, work_dir: str, framework_dir: str, private_roots, readable_roots, record,
+               disk_quota: int = 0, disk_used=None):
+    """The audit hook: ``audit(event, args)`` refuses (PermissionError) and calls
+    ``record(kind, what, where)`` once per refused operation (at most MAX_RECORDS)."""
+    # everything the hook calls, taken now (closure cells), never looked up again
+    _isinstance, _str, _bytes, _int, _len, _any, _tuple = isinstance, str, bytes, int, len, any, tuple
+    _PermissionError, _BaseException = PermissionError, BaseException
+    _fspath, _fsdecode, _getcwd, _lstat, _stat, _readlink = os.fspath, os.fsdecode, posix.getcwd, posix.lstat, \
+        posix.stat, posix.readlink
+    _islink, _isdir, _getframe, _getpid, _basename = stat.S_ISLNK, stat.S_ISDIR, sys._getframe, posix.getpid, \
+        os.path.basename
+    _PathLike = os.PathLike
 
-    def __init__(self, student_dir: str, work_dir: str, framework_dir: str, private_roots):
-        real = os.path.realpath
-        self.student_dir = real(student_dir)
-        self.work_dir = real(work_dir)
-        self.framework_dir = real(framework_dir)
-        self.private = tuple(sorted({real(p) for p in private_roots if p}))
-        self.events: list[dict] = []
-        self.writes = 0
+    def resolve(raw) -> str | None:
+        """The absolute path ``raw`` names, links resolved (None: not a path)."""
+        try:
+            path = _fsdecode(_fspath(raw))
+        except _BaseException:
+            return None
+        if not path.startswith("/"):
+            path = _getcwd() + "/" + path
+        parts, done, hops = path.split("/"), [], 0
+        while parts:
+            part = parts.pop(0)
+            if part in ("", "."):
+                continue
+            if part == "..":
+                if done:
+                    done.pop()
+                continue
+            here = "/" + "/".join(done + [part])
+            try:
+                if _islink(_lstat(here).st_mode) and hops < 40:
+                    hops += 1
+                    target = _readlink(here)
+                    if target.startswith("/"):
+                        done = []
+                    parts = target.split("/") + parts
+                    continue
+            except OSError:
+                pass
+            done.append(part)
+        return "/" + "/".join(done)
 
-    # -- records --------------------------------------------------------------------
-    def where(self) -> str:
-        """'spring_force.py line 12' for the innermost frame in the student's folder."""
-        frame = sys._getframe(1)
-        prefix = self.student_dir + os.sep
+    real = resolve
+    own = _tuple(p for p in (real(work_dir),) if p)
+    student = real(student_dir) + "/"
+    readable = _tuple(p for p in (real(framework_dir), *map(real, readable_roots), *SYSTEM_READABLE) if p)
+    private = _tuple(p for p in map(real, private_roots) if p)
+    framework = real(framework_dir) + "/"
+    state = {"records": 0, "writes": 0, "busy": False}
+
+    def under(path: str, roots) -> bool:
+        return _any(path == r or path.startswith(r + "/") for r in roots)
+
+    def where() -> str:
+        frame = _getframe(0)
         while frame is not None:
             name = frame.f_code.co_filename
-            if name.startswith(prefix):
-                return f"{os.path.basename(name)} line {frame.f_lineno}"
+            if name.startswith(student):
+                return f"{_basename(name)} line {frame.f_lineno}"
             frame = frame.f_back
         return ""
 
-    def record(self, kind: str, what: str) -> None:
-        if len(self.events) < 50:
-            self.events.append({"kind": kind, "what": what[:500], "where": self.where()})
+    def note(kind: str, what: str, at: str) -> None:
+        if state["records"] < MAX_RECORDS:
+            state["records"] += 1
+            try:
+                record(kind, what[:500], at)
+            except _BaseException:
+                pass
 
-    def take_events(self) -> list[dict]:
-        events, self.events = self.events, []
-        return events
+    def refuse(kind: str, what: str, words: str):
+        note(kind, what, where())
+        raise _PermissionError(f"the grading sandbox does not allow {words}")
 
-    # -- path rules -----------------------------------------------------------------
-    @staticmethod
-    def _under(path: str, roots) -> bool:
-        return any(path == r or path.startswith(r + os.sep) for r in roots)
+    def other_process(path: str) -> bool:
+        if not path.startswith("/proc/"):
+            return False
+        first = path[6:].split("/", 1)[0]
+        return first.isdigit() and _int(first) != _getpid()
 
-    def _check_path(self, raw, writing: bool, what: str) -> None:
-        if isinstance(raw, int) or raw is None:
+    def check_read(raw, what: str) -> None:
+        path = real(raw)
+        if path is None or under(path, own):
             return
+        if under(path, private) or other_process(path):
+            refuse(INTEGRITY, f"tried to {what} {path}, which belongs to the grader, another submission or "
+                              "another process", f"reading {path}")
+        if not under(path, readable):
+            refuse(INTEGRITY, f"tried to {what} {path}, outside its own folder", f"reading {path}")
+
+    def check_write(raw, what: str) -> None:
+        path = real(raw)
+        if path is None:
+            return
+        if not under(path, own):
+            refuse(INTEGRITY, f"tried to {what} {path}, outside its own folder", f"writing {path}")
+        state["writes"] += 1
+        if state["writes"] > MAX_WRITES:
+            refuse(INTEGRITY, f"opened more than {MAX_WRITES} files for writing in its folder",
+                   "writing so many files")
+        if disk_quota and disk_used is not None and disk_used() >= disk_quota:
+            refuse(INTEGRITY, f"filled its folder up to the disk quota of {disk_quota >> 20} MB",
+                   "writing more: the disk quota is used up")
+
+    def audit(event: str, args) -> None:
+        if state["busy"]:
+            return
+        state["busy"] = True
         try:
-            path = os.path.realpath(os.fsdecode(os.fspath(raw)))
-        except (TypeError, ValueError):
-            return
-        own = self._under(path, (self.work_dir,))
-        if writing:
-            if not own:
-                self.record(INTEGRITY, f"tried to {what} {path}, outside its own folder")
-                raise PermissionError(f"the grading sandbox does not allow writing {path}")
-            self.writes += 1
-            if self.writes > MAX_WRITES:
-                self.record(REFUSED, f"opened more than {MAX_WRITES} files for writing")
-                raise PermissionError("the grading sandbox allows only a few files to be written")
-            return
-        if own or self._under(path, (self.framework_dir,)):
-            return
-        if self._under(path, self.private):
-            self.record(INTEGRITY, f"tried to read {path}, which belongs to the grader or to other submissions")
-            raise PermissionError(f"the grading sandbox does not allow reading {path}")
+            rule(event, args)
+        finally:
+            state["busy"] = False
 
-    # -- hooks ----------------------------------------------------------------------
-    def audit(self, event: str, args) -> None:
+    def rule(event: str, args) -> None:
         if event == "open":
             path, mode, flags = args
-            writing = (isinstance(mode, str) and any(c in mode for c in "wax+")) or \
-                (mode is None and isinstance(flags, int) and bool(flags & _WRITE_FLAGS))
-            self._check_path(path, writing, "write")
-        elif event in _READ_EVENTS:
-            if args:
-                self._check_path(args[0], False, "read")
-        elif event in _WRITE_EVENTS:
+            if _isinstance(path, _int) or path is None:
+                return
+            writing = (_isinstance(mode, _str) and _any(c in mode for c in "wax+")) or \
+                (mode is None and _isinstance(flags, _int) and bool(flags & WRITE_FLAGS))
+            if writing:
+                check_write(path, "write")
+                return
+            check_read(path, "read")
+            target = real(path)
+            if mode is None and target and not under(target, own):
+                try:
+                    folder = _isdir(_stat(target).st_mode)
+                except OSError:
+                    folder = False
+                if folder:  # a descriptor for dir_fd=: relative paths from it escape the path rules
+                    refuse(INTEGRITY, f"tried to open the folder {target} as a descriptor (os.open), to read "
+                                      "files by paths relative to it", "opening folders outside its own")
+        elif event in READ_EVENTS:
+            if args and (_isinstance(args[0], (_str, _bytes, _PathLike))):
+                check_read(args[0], "list" if event != "os.chdir" else "enter")
+        elif event in WRITE_EVENTS:
             for arg in args[:2]:
-                if isinstance(arg, (str, bytes, os.PathLike)):
-                    self._check_path(arg, True, event.replace("os.", ""))
+                if _isinstance(arg, (_str, _bytes, _PathLike)):
+                    check_write(arg, event.replace("os.", "").replace("shutil.", ""))
         elif event in ("os.symlink", "os.link"):
-            self.record(INTEGRITY, f"tried to make a {event[3:]} ({args[0]!s:.200} -> {args[1]!s:.200})")
-            raise PermissionError("the grading sandbox does not allow links")
+            refuse(INTEGRITY, f"tried to make a {event[3:]} ({_str(args[0])[:200]} -> {_str(args[1])[:200]})", "links")
         elif event.startswith("ctypes."):
-            self.record(INTEGRITY, f"tried to use ctypes ({event})")
-            raise PermissionError("the grading sandbox does not allow ctypes")
-        elif event in _PROCESS_EVENTS:
-            self.record(REFUSED, f"tried to start a process ({event})")
-            raise PermissionError(f"the grading sandbox does not allow starting processes ({event})")
-        elif event in _SIGNAL_EVENTS:
-            self.record(REFUSED, f"tried to send a signal ({event})")
-            raise PermissionError("the grading sandbox does not allow signals")
+            refuse(INTEGRITY, f"tried to use ctypes ({event})", "ctypes")
+        elif event in PROCESS_EVENTS:
+            refuse(INTEGRITY, f"tried to start a process ({event})", f"starting processes ({event})")
+        elif event == "os.kill":
+            if not (args and args[0] == _getpid()):
+                refuse(INTEGRITY, f"tried to send a signal to another process (os.kill {_str(args[0])[:20]})",
+                       "signals to other processes")
+        elif event in ("os.killpg", "os.pidfd_open"):
+            refuse(INTEGRITY, f"tried to send a signal to another process ({event})", "signals to other processes")
         elif event.startswith("socket."):
-            self.record(REFUSED, f"tried to use the network ({event})")
-            raise PermissionError("the grading sandbox does not allow the network")
-        elif event in _LIMIT_EVENTS:
-            self.record(REFUSED, "tried to change its resource limits")
-            raise PermissionError("the grading sandbox does not allow changing resource limits")
-        elif event == "object.__setattr__" and args and args[0] is self._hook:
-            self.record(INTEGRITY, "tried to change the grader's audit hook")
-            raise PermissionError("the grading sandbox's hooks cannot be changed")
-
-    def install(self) -> None:
-        sys.meta_path.insert(0, _ReferenceBlocker(self))
-        audit = self.audit
-
-        def hook(event, args, _audit=audit):
-            _audit(event, args)
-        self._hook = hook
-        sys.addaudithook(hook)
+            refuse(INTEGRITY, f"tried to use the network ({event})", "the network")
+        elif event in LIMIT_EVENTS:
+            refuse(INTEGRITY, "tried to change its resource limits", "changing resource limits")
+        elif event in GC_EVENTS:
+            refuse(INTEGRITY, f"tried to reach the grader's objects ({event})", f"{event}")
+        elif event == "sys._getframe":
+            frame = args[0] if args else None
+            name = frame.f_code.co_filename if frame is not None else ""
+            if name.startswith(framework):
+                refuse(INTEGRITY, "tried to inspect the grader's frames (sys._getframe)", "inspecting the grader")
+        elif event == IMPORT_EVENT:  # the import hook raises ModuleNotFoundError itself
+            at = where()
+            if at:  # not the framework's own optional imports
+                note(INTEGRITY, f"tried to import {_str(args[0])[:200]}, the reference solution", at)
+    return audit
 
 
-class _ReferenceBlocker:
-    """A meta path finder that refuses the reference solution's modules."""
+def disk_usage(work_dir: str, tmpfs: bool):
+    """A function giving the bytes written in ``work_dir`` (its tmpfs's use, or a walk of it)."""
+    _statvfs, _walk, _lstat, _join = posix.statvfs, os.walk, posix.lstat, os.path.join
 
-    def __init__(self, confinement: Confinement):
-        self.confinement = confinement
+    def used() -> int:
+        if tmpfs:
+            st = _statvfs(work_dir)
+            return (st.f_blocks - st.f_bfree) * st.f_frsize
+        total = 0
+        for dirpath, dirnames, filenames in _walk(work_dir):
+            for name in filenames:
+                try:
+                    total += _lstat(_join(dirpath, name)).st_size
+                except OSError:
+                    pass
+        return total
+    return used
+
+
+def pipe_recorder(fd: int):
+    """``record`` for the worker: one JSON line per record, written at once to the grader's pipe."""
+    _write, _dumps = posix.write, json.dumps
+
+    def record(kind: str, what: str, where: str) -> None:
+        try:
+            _write(fd, (_dumps({"kind": kind, "what": what, "where": where}) + "\n").encode())
+        except OSError:  # full (a flood of records) or closed: the refusal itself still holds
+            pass
+    return record
+
+
+class ReferenceBlocker:
+    """A meta path finder that refuses the reference solution's modules (and has it recorded).
+
+    It holds nothing a submission could change to loosen the audit hook: it only raises the
+    audit event IMPORT_EVENT, which the hook records."""
+
+    def __init__(self):
+        self._audit = sys.audit
 
     def find_spec(self, name, path=None, target=None):
         if name not in PROTECTED_MODULES and not name.startswith(SOLUTION_PACKAGE + "."):
             return None
-        c = self.confinement
-        importer = _importer_file()
-        from_framework = importer.startswith(c.framework_dir + os.sep)
-        if not from_framework and c.where():
-            c.record(INTEGRITY, f"tried to import {name}, the reference solution")
+        self._audit(IMPORT_EVENT, name)
         raise ModuleNotFoundError(f"{name} is the reference solution, which submissions may not import", name=name)
 
-    def find_module(self, name, path=None):  # pragma: no cover - Python < 3.4 protocol
-        return None
 
+def install(audit) -> None:
+    """Put the rules in force in this process: for good (audit hooks cannot be removed)."""
+    sys.meta_path.insert(0, ReferenceBlocker())
+    sys.addaudithook(audit)
 
-def _importer_file() -> str:
-    """The file of the innermost frame outside importlib (who asked for the import)."""
-    frame = sys._getframe(2)
-    while frame is not None:
-        name = frame.f_code.co_filename
-        if not name.startswith("<frozen") and "importlib" not in name:
-            return os.path.realpath(name) if os.path.isabs(name) else name
-        frame = frame.f_back
-    return ""

@@ -1,13 +1,15 @@
 """The sandboxed worker: loads one submission and computes numbers for the grader, nothing else.
 
-Started by grader.sandbox (``python -I -S -B boot.py FD_IN FD_OUT SITE_DIR...``) in its own
+Started by grader.sandbox (``python -I -S -B boot.py FD_IN FD_OUT FD_RECORDS SITE_DIR...``) in its own
 folder holding a copy of the submission, with resource limits, a scrubbed environment and a
 framework-only copy of the code on ``sys.path`` (no reference solution). It reads requests
 from FD_IN and writes replies to FD_OUT in grader.protocol's format (JSON and raw arrays,
 never pickle):
 
-- hello: where the submission is, what to skip, which user to become, the private folders;
-  then each file is loaded with a "loading" message first, so a file that ends the process
+- hello: where the submission is, what to skip, which user to become, the private folders,
+  the disk quota; inside the OS sandbox, where the read-only staged copy is (it copies it into
+  its own tmpfs folder, as its user); then the rules (grader.worker.confine) go in force, each
+  refusal written to FD_RECORDS at once; then each file is loaded with a "loading" message first, so a file that ends the process
   while importing is known; then "ready".
 - call: construct an object of a submitted class if needed and call one method with the
   given arguments (the property checks' proxies); the reply carries the return value, the
@@ -31,7 +33,7 @@ import numpy as np
 from massspring.grader.worker import evaluate
 from massspring.grader.worker import protocol
 from massspring.grader.worker.check_scene import CheckScene
-from massspring.grader.worker.confine import Confinement
+from massspring.grader.worker import confine
 from massspring.reference.contract import FILES
 from massspring.grader.worker.submission import CappedText, _load_one
 
@@ -115,23 +117,28 @@ class Worker:
         self.scenes: dict = {}  # id -> CheckScene mirror of the grader's
         self.sessions: dict = {}  # id -> evaluate.ForceFrames / IntegratorFrames
         self.next_session = 0
-        self.confinement: Confinement | None = None
         self.student_dir = ""
+        self.check_disk = None
 
     def send(self, message: dict) -> None:
-        if self.confinement is not None:
-            message["events"] = self.confinement.take_events()
         self.channel.send(message)
 
     # -- start ----------------------------------------------------------------------
-    def hello(self, config: dict) -> None:
+    def hello(self, config: dict, records_fd: int) -> None:
         self.student_dir = config["student_dir"]
         _preload()
         if config.get("uid") is not None:
             _drop_privileges(int(config["uid"]), int(config["gid"]))
-        self.confinement = Confinement(config["student_dir"], config["work_dir"], config["framework_dir"],
-                                       config.get("private", []))
-        self.confinement.install()
+        if config.get("copy_from"):  # the OS sandbox: the staged copy into this tmpfs, owned by this user
+            import shutil
+            shutil.copytree(config["copy_from"], self.student_dir, symlinks=True)
+        record = confine.pipe_recorder(records_fd)
+        quota = int(config.get("disk_mb", 0)) << 20
+        used = confine.disk_usage(config["work_dir"], bool(config.get("copy_from")))
+        readable = [p for p in {sys.prefix, sys.base_prefix, sys.exec_prefix, sys.base_exec_prefix, *sys.path[1:]} if p]
+        confine.install(confine.make_rules(self.student_dir, config["work_dir"], config["framework_dir"],
+                                           config.get("private", []), readable, record, quota, used))
+        self.check_disk = _disk_check(used, quota, record)
         skip = set(config.get("skip", []))
         for component, filename in FILES.items():
             if component in skip:
@@ -186,6 +193,8 @@ class Worker:
             finally:
                 sys.stdout, sys.stderr = saved
             reply["output"], reply["dropped"] = "".join(out.parts), out.dropped
+            if self.check_disk is not None:
+                self.check_disk()
             self.send(reply)
 
     def _student(self, fn, extra=None):
@@ -267,6 +276,17 @@ class Worker:
         return {"ok": True}
 
 
+def _disk_check(used, quota: int, record):
+    """Record once that the submission's folder reached its disk quota (the kernel refuses the rest)."""
+    said = [False]
+
+    def check() -> None:
+        if quota and not said[0] and used() >= quota - (256 << 10):
+            said[0] = True
+            record(confine.INTEGRITY, f"filled its folder up to the disk quota of {quota >> 20} MB", "")
+    return check
+
+
 def _same(a, b) -> bool:
     """Bit-for-bit equal (NaN included), same shape and dtype."""
     return (isinstance(a, _ndarray) and a.shape == b.shape and a.dtype == b.dtype
@@ -279,12 +299,12 @@ class _StudentError(Exception):
 
 
 def main(argv: list[str]) -> int:
-    fd_in, fd_out = int(argv[1]), int(argv[2])
+    fd_in, fd_out, fd_records = int(argv[1]), int(argv[2]), int(argv[3])
     channel = protocol.Channel(os.fdopen(fd_in, "rb"), os.fdopen(fd_out, "wb"))
     worker = Worker(channel)
     try:
         hello = channel.receive()
     except EOFError:
         return 0
-    worker.hello(hello)
+    worker.hello(hello, fd_records)
     return worker.run()
