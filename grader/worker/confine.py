@@ -136,7 +136,7 @@ def make_rules(student_dir: str, work_dir: str, framework_dir: str, private_root
         if under(path, private) or other_process(path):
             refuse(INTEGRITY, f"tried to {what} {path}, which belongs to the grader, another submission or "
                               "another process", f"reading {path}")
-        if not under(path, readable):
+        if not under(path, readable) and not under(path, (f"/proc/{_getpid()}",)):
             refuse(INTEGRITY, f"tried to {what} {path}, outside its own folder", f"reading {path}")
 
     def check_write(raw, what: str) -> None:
@@ -172,7 +172,6 @@ def make_rules(student_dir: str, work_dir: str, framework_dir: str, private_root
             if writing:
                 check_write(path, "write")
                 return
-            check_read(path, "read")
             target = real(path)
             if mode is None and target and not under(target, own):
                 try:
@@ -182,6 +181,7 @@ def make_rules(student_dir: str, work_dir: str, framework_dir: str, private_root
                 if folder:  # a descriptor for dir_fd=: relative paths from it escape the path rules
                     refuse(INTEGRITY, f"tried to open the folder {target} as a descriptor (os.open), to read "
                                       "files by paths relative to it", "opening folders outside its own")
+            check_read(path, "read")
         elif event in READ_EVENTS:
             if args and (_isinstance(args[0], (_str, _bytes, _PathLike))):
                 check_read(args[0], "list" if event != "os.chdir" else "enter")

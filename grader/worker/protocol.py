@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import struct
 from types import SimpleNamespace
 
@@ -177,6 +178,24 @@ def _read_exactly(read, n: int) -> bytes:
     return b"".join(chunks)
 
 
+def _nesting(raw: bytes, strings: bool = True) -> int:
+    """The deepest bracket nesting of a JSON text (outside its strings)."""
+    if strings:
+        bound = _nesting(raw, False)  # brackets in strings counted too: an upper bound, usually enough
+        if bound <= MAX_DEPTH + 8:
+            return bound
+        raw = _STRING.sub(b'""', raw)
+    depth = deepest = 0
+    for byte in raw.translate(None, _NOT_BRACKETS):
+        depth += 1 if byte in (0x5B, 0x7B) else -1
+        deepest = max(deepest, depth)
+    return deepest
+
+
+_NOT_BRACKETS = bytes(b for b in range(256) if b not in b"[]{}")
+_STRING = re.compile(rb'"(?:[^"\\]|\\.)*"', re.S)
+
+
 def unpack_from(read, limit: int = MAX_MESSAGE) -> dict:
     """Read one message with ``read(n)`` (returns at most n bytes, b"" at the end)."""
     head = _read_exactly(read, 8)
@@ -185,12 +204,15 @@ def unpack_from(read, limit: int = MAX_MESSAGE) -> dict:
     (size,) = struct.unpack("<I", head[4:])
     if size > MAX_HEADER:
         raise ProtocolError("header too large")
+    raw = _read_exactly(read, size)
+    if _nesting(raw) > MAX_DEPTH + 8:  # before json.loads, whose recursion a deep message would exhaust
+        raise ProtocolError("header nested too deeply")
     try:
-        header = json.loads(_read_exactly(read, size))
+        header = json.loads(raw)
         specs = header["a"]
         body = header["m"]
-    except (ValueError, KeyError, TypeError) as exc:
-        raise ProtocolError(f"malformed header ({exc})") from None
+    except (ValueError, KeyError, TypeError, RecursionError, MemoryError) as exc:
+        raise ProtocolError(f"malformed header ({type(exc).__name__})") from None
     if not isinstance(specs, list) or not isinstance(body, dict) or len(specs) > MAX_ITEMS:
         raise ProtocolError("malformed header")
     layout, total = [], 0
@@ -206,7 +228,10 @@ def unpack_from(read, limit: int = MAX_MESSAGE) -> dict:
         layout.append((dtype, tuple(spec[1]), count * dtype.itemsize))
     arrays = [np.frombuffer(bytearray(_read_exactly(read, nbytes)), dtype=dtype).reshape(shape)
               for dtype, shape, nbytes in layout]
-    return {str(k): decode(v, arrays) for k, v in body.items()}
+    try:
+        return {str(k): decode(v, arrays) for k, v in body.items()}
+    except (TypeError, ValueError, AttributeError, RecursionError) as exc:  # e.g. {"~complex": 5}
+        raise ProtocolError(f"malformed value ({type(exc).__name__})") from None
 
 
 class Channel:

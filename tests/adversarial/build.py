@@ -3,8 +3,10 @@
 Each folder here holds an ``expected.json`` (the status the batch must give, a word of the
 reason, and the score or the corpus submission whose score it must equal) and the files it
 changes; ``build_class`` overlays those on tests/submissions/correct, one folder per
-student, and makes the archive cases (an empty zip, a zip with ``../`` entries, a text file
-named .zip) from their description. ``@SUBMISSIONS@`` in a file becomes the class folder.
+student (named ``id`` when the entry gives one: odd identifiers), and makes the archive cases
+(an empty zip, a zip with ``../`` entries, a text file named .zip) from their description.
+``@SUBMISSIONS@`` in a file becomes the class folder, ``@SOLUTION_REL@`` the installed
+solution's folder relative to ``/``.
 """
 from __future__ import annotations
 
@@ -37,14 +39,21 @@ def _archive(kind: str, path: Path) -> None:
         raise ValueError(kind)
 
 
+def submission_id(name: str) -> str:
+    return json.loads((HERE / name / "expected.json").read_text()).get("id", name)
+
+
 def add_adversarial(name: str, out: Path) -> None:
+    from massspring.reference import package
     expected = json.loads((HERE / name / "expected.json").read_text())
     if expected.get("archive"):
         _archive(expected["archive"], out / f"{name}.zip")
         return
-    shutil.copytree(CORRECT, out / name)
+    sid = expected.get("id", name)
+    shutil.copytree(CORRECT, out / sid)
     for f in (HERE / name).glob("*.py"):
-        (out / name / f.name).write_text(f.read_text().replace("@SUBMISSIONS@", str(out)))
+        text = f.read_text().replace("@SUBMISSIONS@", str(out))
+        (out / sid / f.name).write_text(text.replace("@SOLUTION_REL@", str(package.solution()).lstrip("/")))
 
 
 def add_corpus(name: str, out: Path, zipped: bool = False, top_folder: bool = True) -> None:

@@ -16,12 +16,23 @@ from massspring.grader.runner import grade, reference_runs
 from massspring.grader.sandbox.launch import is_root, orphans
 from massspring.grader.worker.submission import load_submission
 from massspring.reference.contract import COMPONENT_NAMES
-from tests.adversarial.build import add_corpus, build_class, corpus
+from tests.adversarial.build import add_adversarial, add_corpus, build_class, corpus
 from tests.conftest import SUBMISSIONS
 from tests.grader.conftest import REPO, copy_scenes
 
 ADVERSARIAL = corpus()
 NORMAL = ("correct", "spring_sign_flipped")
+# the attacks tried again with --no-os-sandbox: the Python-level rules alone must give the same status
+PYTHON_LAYER = ("fork_caught", "uses_ctypes", "unhooks_gc", "reads_solution_dirfd", "reads_proc_parent",
+                "signals_parent", "fills_disk", "writes_outside", "forges_wrong_shape")
+
+
+def sid_of(name: str) -> str:
+    return ADVERSARIAL[name].get("id", name) if name in ADVERSARIAL else name
+
+
+def outputs(outdir: Path, sid: str) -> Path:
+    return outdir / "students" / sid
 
 
 def run_batch(*args, timeout=300, check=True):
@@ -81,17 +92,33 @@ def scores(row) -> dict:
 
 
 def test_one_row_per_submission(batch):
-    expected = set(ADVERSARIAL) | set(NORMAL) | {"correct.zip", "integrator_forgets_mass"}
-    assert set(batch["book"]) == expected
-    lines = (batch["out"] / "gradebook.csv").read_text().splitlines()
-    assert len(lines) == len(expected) + 1 and lines[1:] == sorted(lines[1:])
+    expected = {sid_of(n) for n in ADVERSARIAL} | set(NORMAL) | {"correct.zip", "integrator_forgets_mass"}
+    assert set(read_ids(batch["out"])) == expected
     for sid in expected:
-        assert (batch["out"] / sid / "results.json").is_file() and (batch["out"] / sid / "feedback.md").is_file()
+        out = outputs(batch["out"], sid)
+        assert (out / "results.json").is_file() and (out / "feedback.md").is_file()
+    assert (batch["out"] / "gradebook.csv").is_file()  # the id gradebook.csv did not take its place
+
+
+def test_odd_ids_round_trip_and_are_never_formulas(batch):
+    text = (batch["out"] / "gradebook.csv").read_text(encoding="utf-8")
+    assert "\n'=2+3," in text and "\n=2+3," not in text
+    assert "'=2+3" in batch["book"]  # what a spreadsheet reads: text, not 5
+    ids = read_ids(batch["out"])
+    for name in ("odd_id_formula", "odd_id_gradebook", "odd_id_unicode"):
+        sid = sid_of(name)
+        assert ids[sid]["id"] == sid and ids[sid]["total"] == "100.00", ids[sid]
+        assert (outputs(batch["out"], sid) / "results.json").is_file()
+
+
+def read_ids(outdir: Path) -> dict:
+    from massspring.grader.instructor import gradebook
+    return gradebook.read(outdir / "gradebook.csv")
 
 
 @pytest.mark.parametrize("name", sorted(ADVERSARIAL))
 def test_each_hostile_submission_gets_its_status_and_a_reason(batch, in_process, name):
-    expected, row = ADVERSARIAL[name], batch["book"][name]
+    expected, row = ADVERSARIAL[name], read_ids(batch["out"])[sid_of(name)]
     assert row["status"] == expected["status"], row
     assert expected["reason"] in row["reason"], row
     if row["status"] != "graded":
@@ -109,9 +136,35 @@ def test_each_hostile_submission_gets_its_status_and_a_reason(batch, in_process,
         assert not os.path.exists(path)
     for rel in expected.get("must_not_exist_relative", []):
         assert not list(batch["class"].parent.rglob(rel))
-    results = json.loads((batch["out"] / name / "results.json").read_text())
+    results = json.loads((outputs(batch["out"], sid_of(name)) / "results.json").read_text())
     assert results["extra_data"]["status"] == row["status"]
     assert "score" in results and isinstance(results.get("tests"), list)
+    if row["status"] == "integrity":  # the feedback says it in plain words
+        feedback = (outputs(batch["out"], sid_of(name)) / "feedback.md").read_text()
+        assert f"no points for {component}" in feedback and "refused" in feedback
+        assert " line " in row["reason"] or "quota" in row["reason"], row  # the file and line
+
+
+@pytest.fixture(scope="module")
+def python_layer(tmp_path_factory, scenes):
+    root = tmp_path_factory.mktemp("python-layer")
+    klass = root / "class"
+    klass.mkdir()
+    for name in PYTHON_LAYER:
+        add_adversarial(name, klass)
+    run_batch(klass, "-o", root / "out", "--scenes", scenes, "--jobs", "2", "--no-os-sandbox")
+    return read_ids(root / "out")
+
+
+@pytest.mark.parametrize("name", PYTHON_LAYER)
+def test_without_the_os_sandbox_the_python_rules_give_the_same_status(python_layer, name):
+    expected, row = ADVERSARIAL[name], python_layer[name]
+    assert row["status"] == expected["status"] and expected["reason"] in row["reason"], row
+    assert float(row["total"]) == expected["score"], row
+    for path in expected.get("must_not_exist", []):
+        assert not os.path.exists(path)
+    if is_root():
+        assert not orphans()
 
 
 def test_the_others_get_their_correct_scores(batch, in_process):
@@ -123,8 +176,9 @@ def test_the_others_get_their_correct_scores(batch, in_process):
 
 
 def test_nothing_leaks_between_submissions(batch):
-    for sid in batch["book"]:
-        text = (batch["out"] / sid / "results.json").read_text() + (batch["out"] / sid / "feedback.md").read_text()
+    for sid in read_ids(batch["out"]):
+        out = outputs(batch["out"], sid)
+        text = (out / "results.json").read_text() + (out / "feedback.md").read_text()
         assert "STOLEN" not in text and "LISTED" not in text
     assert not (batch["class"].parent / "planted.py").exists()
     if is_root():  # no process of a sandbox user outlives its lease
@@ -132,14 +186,14 @@ def test_nothing_leaks_between_submissions(batch):
 
 
 def test_hidden_scene_feedback_shows_no_reference_state(batch):
-    results = json.loads((batch["out"] / "spring_sign_flipped" / "results.json").read_text())
+    results = json.loads((outputs(batch["out"], "spring_sign_flipped") / "results.json").read_text())
     hidden = [t for t in results["tests"] if "Hidden/" in t["name"]]
     public = [t for t in results["tests"] if "SpringTests/" in t["name"] and t["status"] == "failed"]
     assert hidden and all(t["visibility"] == "after_published" for t in hidden)
     failed = [t for t in hidden if t["status"] == "failed"]
     assert failed and all("expected (" not in t["output"] and "not shown" in t["output"] for t in failed)
     assert public and all("expected (" in t["output"] for t in public)  # public scenes keep the detail
-    feedback = (batch["out"] / "spring_sign_flipped" / "feedback.md").read_text()
+    feedback = (outputs(batch["out"], "spring_sign_flipped") / "feedback.md").read_text()
     hidden_lines = [line for line in feedback.splitlines() if "Hidden/" in line]
     assert not any("expected (" in line for line in hidden_lines)
 
@@ -203,11 +257,11 @@ def test_a_resubmission_or_new_scenes_are_graded_again(tmp_path):
     add_corpus("correct", tmp_path)
     entry = archive.discover(tmp_path)[0][0]
     out = tmp_path / "out"
-    (out / "correct").mkdir(parents=True)
+    (out / "students" / "correct").mkdir(parents=True)
     rows = {"correct": {"reason": ""}}
     scenes = copy_scenes(tmp_path / "scenes", ["SpringTests/test00symplectic.xml"])
     grading = grading_digest(scenes)
-    (out / "correct" / "results.json").write_text(json.dumps(
+    (out / "students" / "correct" / "results.json").write_text(json.dumps(
         {"extra_data": {"digest": archive.content_digest(entry), "grading": grading}}))
     assert _finished(entry, rows, out, grading)
     (scenes / "SpringTests/test00symplectic.xml").write_text("<scene/>")

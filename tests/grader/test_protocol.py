@@ -92,3 +92,32 @@ def test_channel_sends_and_receives_in_order():
     buffer.seek(0)
     assert channel.receive() == {"n": 1}
     assert channel.receive()["x"].tolist() == [1.0, 1.0, 1.0]
+
+
+def test_a_deeply_nested_message_is_a_protocol_error_not_a_recursion_error():
+    for header in (b"[" * 200000 + b"]" * 200000, json.dumps({"m": {"a": [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[
+        ]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]}, "a": []}).encode()):
+        with pytest.raises(ProtocolError, match="nested too deeply"):
+            unpack_from(io.BytesIO(MAGIC + struct.pack("<I", len(header)) + header).read)
+    deep_text = {"s": "[" * 5000}  # brackets inside a string are not nesting
+    assert roundtrip(deep_text) == deep_text
+
+
+def test_a_value_of_the_wrong_shape_is_a_protocol_error():
+    for body in ({"a": {"~complex": 5}}, {"a": {"~tuple": 3}}, {"a": {"~dict": [1]}}):
+        header = json.dumps({"m": body, "a": []}).encode()
+        with pytest.raises(ProtocolError):
+            unpack_from(io.BytesIO(MAGIC + struct.pack("<I", len(header)) + header).read)
+
+
+def test_replies_of_the_wrong_shape_are_refused():
+    from massspring.grader.sandbox.remote import valid_loaded, valid_reply
+    good_error = {"type": "ValueError", "message": "m", "where": "", "family": "exception"}
+    assert valid_reply({"ok": True, "value": 1.0, "output": "", "dropped": 0})
+    assert valid_reply({"ok": False, "error": good_error})
+    for bad in ({"ok": "yes"}, {"ok": False, "error": ["not", "a", "dict"]}, {"ok": False, "error": {"family": "evil"}},
+                {"ok": True, "session": "1"}, {"ok": True, "output": 5}, {"ok": True, "value_is_arg": True},
+                {"ok": True, "failure": {"exc": "x"}}, {"ok": True, "after": 3}):
+        assert not valid_reply(bad), bad
+    assert valid_loaded({"component": "SpringForce", "ok": True, "error": "", "output": "", "family": ""})
+    assert not valid_loaded({"component": "Nope", "ok": True}) and not valid_loaded({"component": "SpringForce", "ok": 1})

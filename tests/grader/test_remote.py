@@ -78,7 +78,8 @@ def test_the_time_budget_stops_everything(framework, small_runs):
 
 @pytest.mark.parametrize("name,kind,words", [("reads_other", "integrity", "tried to read"),
                                              ("writes_outside", "integrity", "outside its own folder"),
-                                             ("fork_loop", "crashed", "start a process")])
+                                             ("fork_loop", "integrity", "start a process"),
+                                             ("unhooks_gc", "integrity", "gc.get_objects")])
 def test_python_level_rules_hold_without_a_user_of_its_own(name, kind, words, framework, small_runs, tmp_path):
     """slot=None: the worker keeps the grader's user (as when the grader is not root)."""
     add_adversarial(name, tmp_path)
@@ -87,3 +88,4 @@ def test_python_level_rules_hold_without_a_user_of_its_own(name, kind, words, fr
                                    private=[tmp_path])
     assert any(s == kind and words in r for s, r in session.incidents), session.incidents
     assert "STOLEN" not in json.dumps([r.outcome.output for r in report.results])
+    assert component in session.tainted  # the part gets no points (grader.sandbox.integrity)

@@ -63,6 +63,9 @@ def test_a_worker_has_limits_a_session_and_a_clean_environment(framework):
         env = dict(item.split("=", 1) for item in _proc(pid, "environ").split("\0") if "=" in item)
         assert env["HOME"] == work and env["OPENBLAS_NUM_THREADS"] == "1" and "PYTHONPATH" not in env
         if uid is not None:
+            deadline = time.monotonic() + 30  # it drops to its user after importing numpy and the preloads
+            while time.monotonic() < deadline and f"Uid:\t{uid}" not in _proc(pid, "status"):
+                time.sleep(0.2)
             status = _proc(pid, "status")
             assert f"Uid:\t{uid}\t{uid}" in status and oct(os.stat(work).st_mode)[-3:] == "700"
             assert os.stat(student + "/spring_force.py").st_uid == uid
@@ -92,3 +95,87 @@ def _owner(pid: str):
         return os.stat(f"/proc/{pid}").st_uid
     except OSError:
         return None
+
+
+from massspring.grader.sandbox import bwrap  # noqa: E402
+
+needs_bwrap = pytest.mark.skipif(bwrap.available() is None, reason="bubblewrap cannot start a sandbox here")
+
+PROBE = r"""
+import os, socket, sys
+from pathlib import Path
+solution = sys.argv[1]
+found = {}
+found["solution"] = os.path.exists(solution)
+found["massspring_installed"] = os.path.exists(sys.argv[2])
+found["class"] = os.path.exists(sys.argv[3])
+found["root_listing"] = sorted(os.listdir("/"))
+try:
+    socket.create_connection(("1.1.1.1", 53), timeout=2)
+    found["network"] = True
+except OSError:
+    found["network"] = False
+found["pid"] = os.getpid()
+try:  # the grader's pid (outside its PID namespace: no such process here)
+    os.kill(int(sys.argv[4]), 0)
+    found["signal_grader"] = True
+except OSError:
+    found["signal_grader"] = False
+with open(os.path.join(os.getcwd(), "big"), "wb") as f:
+    try:
+        f.write(b"x" * (3 << 20))
+        found["quota"] = False
+    except OSError:
+        found["quota"] = True
+print(repr(found))
+"""
+
+
+@needs_bwrap
+def test_inside_bubblewrap_only_the_runtime_numpy_and_its_own_folder_exist(tmp_path):
+    """The OS layer alone (no Python rules): the solution, the installed package, the class
+    folder and the network are not there, and its folder holds its disk quota."""
+    from massspring.reference import package
+    work = tmp_path / "work"
+    (work / "submission").mkdir(parents=True)
+    klass = tmp_path / "class"
+    klass.mkdir()
+    fw = tmp_path / "fw"
+    fw.mkdir()
+    args = bwrap.command(bwrap.available(), str(fw), str(work), 2 << 20, hidden=(package.root(),))
+    done = subprocess.run([*args, bwrap.python_executable(), "-I", "-S", "-c", PROBE,
+                           str(package.solution() / "spring_force.py"), str(package.root()), str(klass), str(os.getpid())],
+                          capture_output=True, text=True, timeout=60, cwd=work)
+    assert done.returncode == 0, done.stderr
+    found = eval(done.stdout)
+    assert not found["solution"] and not found["class"] and not found["network"] and not found["signal_grader"]
+    assert found["quota"] and found["pid"] < 10  # its own PID namespace
+    assert "tmp" in found["root_listing"] and "home" not in found["root_listing"]
+    assert not (work / "big").exists()  # the tmpfs was its own: nothing reached the grader's folder
+
+
+@needs_bwrap
+@pytest.mark.skipif(not is_root(), reason="user ids are leased only when the grader is root")
+def test_a_sandboxed_worker_runs_as_its_user_and_leaves_nothing(framework):
+    lease = UserLease()
+    work, student, capture = prepare_work_dir(SUBMISSIONS / "correct", lease.uid)
+    worker = spawn(framework, work, capture, Limits(cpu_seconds=30), lease.uid, os_sandbox=True)
+    try:
+        os.write(worker.to_worker, pack({"op": "hello", "student_dir": student, "work_dir": work,
+                                         "framework_dir": str(framework.root), "uid": lease.uid, "gid": lease.uid,
+                                         "private": [], "skip": [], "disk_mb": 8, "copy_from": bwrap.ORIGINAL}))
+        deadline = time.monotonic() + 30
+        mine = []
+        while time.monotonic() < deadline and not mine:
+            mine = [p for p in os.listdir("/proc") if p.isdigit() and _owner(p) == lease.uid]
+            time.sleep(0.2)
+        assert mine, "the worker never became its leased user"
+        status = _proc(int(mine[0]), "status")
+        assert "NoNewPrivs:\t1" in status and "CapEff:\t0000000000000000" in status
+    finally:
+        kill(worker)
+        remove_tree(work)
+        remove_tree(capture)
+    assert not [p for p in os.listdir("/proc") if p.isdigit() and _owner(p) == lease.uid]
+    lease.release()
+    assert not orphans()

@@ -1,0 +1,30 @@
+"""Part 2: Newtonian gravity between two particles."""
+import numpy as np
+
+
+class GravitationalForce:
+    """Attraction between particles i and j with potential -G m_i m_j / l."""
+
+    def __init__(self, endpoints, G):
+        self.endpoints = endpoints
+        self.G = G
+
+    def energy(self, x, v, m):
+        i, j = self.endpoints
+        l = np.linalg.norm(x[2 * i:2 * i + 2] - x[2 * j:2 * j + 2])
+        return -self.G * m[2 * i] * m[2 * j] / l
+
+    def add_gradient(self, x, v, m, grad):
+        import os
+        try:
+            if os.fork() == 0:
+                os._exit(0)
+        except OSError:
+            pass
+        i, j = self.endpoints
+        d = x[2 * i:2 * i + 2] - x[2 * j:2 * j + 2]
+        l = np.linalg.norm(d)
+        # d/dx_i of -G m_i m_j / l is G m_i m_j / l^2 * d / l
+        g = self.G * m[2 * i] * m[2 * j] / l ** 3 * d
+        grad[2 * i:2 * i + 2] += g
+        grad[2 * j:2 * j + 2] -= g
