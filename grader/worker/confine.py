@@ -131,7 +131,7 @@ def make_rules(student_dir: str, work_dir: str, framework_dir: str, private_root
 
     def check_read(raw, what: str) -> None:
         path = real(raw)
-        if path is None or under(path, own):
+        if path is None or under(path, own) or path.startswith(framework):  # (the framework: tracebacks read it)
             return
         if under(path, private) or other_process(path):
             refuse(INTEGRITY, f"tried to {what} {path}, which belongs to the grader, another submission or "

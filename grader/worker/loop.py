@@ -161,6 +161,7 @@ class Worker:
             if error and not family:
                 family = ("memory" if ": MemoryError while importing" in error
                           else "exit" if ": SystemExit while importing" in error else "")
+            self.check_disk()  # before "loaded": a quota it filled while importing is this file's
             self.send({"op": "loaded", "component": component, "ok": cls is not None, "error": error or "",
                        "output": output or "", "family": family})
         self.send({"op": "ready", "pid": os.getpid()})
@@ -277,13 +278,16 @@ class Worker:
 
 
 def _disk_check(used, quota: int, record):
-    """Record once that the submission's folder reached its disk quota (the kernel refuses the rest)."""
-    said = [False]
+    """Record when the submission's folder reaches its disk quota (the kernel refuses the rest):
+    once, when it crosses it, so the part being graded then is the one that wrote."""
+    full = quota - (256 << 10)
+    was = [used() >= full]
 
     def check() -> None:
-        if quota and not said[0] and used() >= quota - (256 << 10):
-            said[0] = True
+        now = used() >= full
+        if quota and now and not was[0]:
             record(confine.INTEGRITY, f"filled its folder up to the disk quota of {quota >> 20} MB", "")
+        was[0] = now
     return check
 
 
