@@ -53,7 +53,7 @@ def untimed(text: str) -> str:
 
 def test_the_outputs_are_written_here_as_in_local_mode(graded):
     for sid in CLASS:
-        local, remote = graded["root"] / "local" / sid, graded["root"] / "cluster" / sid
+        local, remote = graded["root"] / "local" / "students" / sid, graded["root"] / "cluster" / "students" / sid
         for name in ("feedback.md", "results.json"):
             assert untimed((remote / name).read_text()) == untimed((local / name).read_text()), (sid, name)
         assert json.loads((remote / "results.json").read_text())["extra_data"]["status"] == read_book(

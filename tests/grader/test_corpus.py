@@ -44,3 +44,21 @@ def test_corpus_is_big_enough():
     assert len(broken) >= 18
     for component in FILES:  # every component has bugs to catch
         assert any(names[n]["component"] == component for n in broken), component
+
+
+def test_the_adversarial_corpus_is_well_formed_and_covers_each_attack():
+    """Each entry says the status it must get; the attacks of issue 12 are all there."""
+    from massspring.grader.status import STATUSES
+    from tests.adversarial.build import corpus as adversarial
+    entries = adversarial()
+    for name, exp in entries.items():
+        assert exp["status"] in STATUSES and isinstance(exp["reason"], str) and exp["bug"], name
+        assert exp.get("component", "SpringForce") in FILES, name
+        if exp["status"] == "integrity" and "component" in exp:  # no points for the part involved
+            assert "score" in exp and exp["score"] <= 100 - {"SpringForce": 35, "GravitationalForce": 25,
+                                                            "DragDampingForce": 10, "SymplecticEuler": 30}[
+                exp["component"]], name
+    assert {"reads_solution_dirfd", "unhooks_gc", "uses_ctypes", "fork_caught", "signals_parent", "reads_proc_parent",
+            "forges_deep_json", "forges_wrong_shape", "fills_disk", "odd_id_formula", "odd_id_gradebook",
+            "odd_id_unicode"} <= set(entries)
+    assert {exp["id"] for exp in entries.values() if "id" in exp} >= {"=2+3", "gradebook.csv"}

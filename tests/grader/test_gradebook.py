@@ -28,3 +28,16 @@ def test_reasons_are_one_safe_line():
 def test_an_unreadable_gradebook_is_empty(tmp_path):
     (tmp_path / "g.csv").write_bytes(b"\xff\xfe garbage")
     assert gradebook.read(tmp_path / "g.csv") == {} and gradebook.read(tmp_path / "none.csv") == {}
+
+
+def test_any_id_round_trips_and_is_never_a_formula(tmp_path):
+    ids = ["=2+3", "+1", "-x", "@SUM(A1)", "'quoted", "''", "\tx", "Zoë 李", 'a,"b"\nc\rd', "gradebook.csv",
+           "bad-\udcff-bytes"]  # the last: a folder name that is not UTF-8 (os.fsdecode's surrogate)
+    rows = {sid: gradebook.make_row(sid, {"SpringForce": 35.0}, "graded", "", 1.0) for sid in ids}
+    gradebook.write(tmp_path / "g.csv", rows)
+    assert gradebook.read(tmp_path / "g.csv") == rows
+    import csv
+    with open(tmp_path / "g.csv", encoding="utf-8", errors="surrogateescape", newline="") as f:
+        cells = [row["id"] for row in csv.DictReader(f)]
+    assert not [c for c in cells if c[:1] in ("=", "+", "-", "@", "\t", "\r")]
+    assert "'=2+3" in cells and "''quoted" in cells
