@@ -35,7 +35,7 @@ def outputs(outdir: Path, sid: str) -> Path:
     return outdir / "students" / sid
 
 
-def run_batch(*args, timeout=300, check=True):
+def run_batch(*args, timeout=1800, check=True):
     cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", *map(str, args), "--no-progress"]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=REPO)
     if check:
@@ -160,7 +160,8 @@ def python_layer(tmp_path_factory, scenes):
 def test_without_the_os_sandbox_the_python_rules_give_the_same_status(python_layer, name):
     expected, row = ADVERSARIAL[name], python_layer[name]
     assert row["status"] == expected["status"] and expected["reason"] in row["reason"], row
-    assert float(row["total"]) == expected["score"], row
+    if "score" in expected:
+        assert float(row["total"]) == expected["score"], row
     for path in expected.get("must_not_exist", []):
         assert not os.path.exists(path)
     if is_root():

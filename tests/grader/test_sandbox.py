@@ -179,3 +179,17 @@ def test_a_sandboxed_worker_runs_as_its_user_and_leaves_nothing(framework):
     assert not [p for p in os.listdir("/proc") if p.isdigit() and _owner(p) == lease.uid]
     lease.release()
     assert not orphans()
+
+
+@needs_bwrap
+def test_grade_sandbox_runs_a_folder_in_bubblewrap_and_reports_integrity(tmp_path):
+    """``massspring grade --sandbox``: a caught os.fork is reported and its part gets no points."""
+    from tests.adversarial.build import add_adversarial
+    from tests.grader.conftest import REPO, copy_scenes
+    add_adversarial("fork_caught", tmp_path)
+    scenes = copy_scenes(tmp_path / "scenes", ["LinearDragTests/test00explicit.xml"])
+    done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "grade", str(tmp_path / "fork_caught"),
+                           "--sandbox", "--scenes", str(scenes)], capture_output=True, text=True, timeout=600, cwd=REPO)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "integrity: GravitationalForce: tried to start a process (os.fork)" in done.stdout
+    assert "gravitational_force.py line 20" in done.stdout and "no points for GravitationalForce" in done.stdout
