@@ -21,6 +21,7 @@ Each record is written at once to a pipe only the grader reads: it cannot be tak
 """
 from __future__ import annotations
 
+import _thread
 import json
 import os
 import posix
@@ -97,7 +98,7 @@ def make_rules(student_dir: str, work_dir: str, framework_dir: str, private_root
     readable = _tuple(p for p in (real(framework_dir), *map(real, readable_roots), *SYSTEM_READABLE) if p)
     private = _tuple(p for p in map(real, private_roots) if p)
     framework = real(framework_dir) + "/"
-    state = {"records": 0, "writes": 0, "busy": False}
+    state = {"records": 0, "writes": 0}
 
     def under(path: str, roots) -> bool:
         return _any(path == r or path.startswith(r + "/") for r in roots)
@@ -153,14 +154,18 @@ def make_rules(student_dir: str, work_dir: str, framework_dir: str, private_root
             refuse(INTEGRITY, f"filled its folder up to the disk quota of {disk_quota >> 20} MB",
                    "writing more: the disk quota is used up")
 
+    busy = set()  # threads inside the hook (its own calls raise events too); per thread, so
+    _ident = _thread.get_ident  # another thread's event is never waved through meanwhile
+
     def audit(event: str, args) -> None:
-        if state["busy"]:
+        me = _ident()
+        if me in busy:
             return
-        state["busy"] = True
+        busy.add(me)
         try:
             rule(event, args)
         finally:
-            state["busy"] = False
+            busy.discard(me)
 
     def rule(event: str, args) -> None:
         if event == "open":
