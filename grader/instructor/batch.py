@@ -3,8 +3,9 @@
 The main process computes (or loads) the reference runs once, then forks one trusted
 grading process per submission, ``jobs`` at a time. Each stages the submission into a
 private folder (grader.archive), starts its sandboxed worker (grader.remote, grader.sandbox)
-and runs the same checks as ``massspring grade`` against it; it writes OUTDIR/<id>/results.json
-and feedback.md atomically and hands its gradebook row back. The main process rewrites
+and runs the same checks as ``massspring grade`` against it; it writes
+OUTDIR/students/<id>/results.json and feedback.md atomically (a folder of their own, so no id
+can collide with the gradebook) and hands its gradebook row back. The main process rewrites
 OUTDIR/gradebook.csv atomically after every row, so killing the batch loses no finished
  result, and running the same command again grades only what is missing or stale, and says why
 (grader.instructor.regrade; ``--force``: all; ``--only ID``: that one), and what the wall-clock
@@ -38,11 +39,17 @@ from massspring.grader.status import ERROR, MISSING, NOT_GRADABLE, STATUSES, TIM
 from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
     write_json_data, write_text
 from massspring.reference import package
+from massspring.grader.sandbox import bwrap
+from massspring.grader.sandbox.integrity import void_tainted
 from massspring.grader.sandbox.launch import Framework, Limits, _set_parent_death_signal, remove_tree
 from massspring.reference.contract import FILES
 from massspring.grader.worker.submission import Submission
 
 RESULTS, FEEDBACK, GRADEBOOK = gradebook.RESULTS, "feedback.md", gradebook.NAME
+NO_OS_SANDBOX = ("without the OS sandbox (--no-os-sandbox) the only walls are resource limits, a user id of its "
+                 "own when run as root, and Python-level rules inside the submission's own interpreter: the "
+                 "solution, the class folder and the network stay on its file system, and code that gets past "
+                 "the Python rules can read what its user can read, connect out, and fill the disk")
 PARENT_MARGIN = 120.0  # seconds past --timeout before a stuck grading process is killed
 
 
@@ -72,6 +79,7 @@ class BatchOptions:
     def wall_budget(self) -> float:
         from massspring.grader.sandbox.remote import wall_backstop
         return wall_backstop(self.timeout) if self.wall_timeout is None else self.wall_timeout
+    os_sandbox: bool = True  # every submission inside bubblewrap (grader.sandbox.bwrap); False: --no-os-sandbox
 
 
 class _Terminated(BaseException):
@@ -131,7 +139,7 @@ def grade_entry(entry: archive.Entry, slot: int, ctx: _Context) -> dict:
 
 
 def write_outputs(outdir: Path, sid: str, data: dict, feedback: str) -> None:
-    out = Path(outdir) / sid
+    out = gradebook.student_folder(outdir, sid)
     out.mkdir(parents=True, exist_ok=True)
     write_json_data(data, out / RESULTS)
     write_text(feedback, out / FEEDBACK)
@@ -161,7 +169,8 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
                     data, not_gradable_markdown(entry.id, reason))
         session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
                                    budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
-                                   parent_dir=ctx.work_root, wall_budget=ctx.options.wall_budget)
+                                   parent_dir=ctx.work_root, wall_budget=ctx.options.wall_budget,
+                                   os_sandbox=ctx.options.os_sandbox)
         try:
             try:
                 submission = session.start()
@@ -171,6 +180,7 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
                            limit=ctx.options.check_limit, cpu_clock=session.cpu_clock)
         finally:
             session.close()
+        void_tainted(report, session.tainted)  # no points for a part that tried a refused operation
         report.submission = entry.id
         status, reason = gradebook.status_of(_by_wall_clock_first(session.incidents + _outcome_incidents(report)))
         data = to_gradescope(report)
@@ -261,6 +271,12 @@ def run_batch(options: BatchOptions) -> int:
     entries, notes = archive.discover(options.submissions)
     for note in notes:
         print(f"note: {note}", file=sys.stderr)
+    if options.os_sandbox and not options.cluster and bwrap.available() is None:
+        raise ValueError(f"refusing to grade untrusted code without the OS sandbox: bubblewrap (bwrap) is not "
+                         f"installed or cannot start a sandbox here; {bwrap.INSTALL_HINT}, or pass --no-os-sandbox "
+                         f"knowing that {NO_OS_SANDBOX}")
+    if not options.os_sandbox:
+        print(f"warning: {NO_OS_SANDBOX}", file=sys.stderr)
     ids = {e.id for e in entries}
     unknown = [i for i in options.only if i not in ids]
     if unknown:

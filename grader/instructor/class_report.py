@@ -183,7 +183,7 @@ def failures_of(results: dict) -> dict:
 def load_student(outdir: Path, row: dict) -> Student:
     student = Student(row["id"], row)
     try:
-        results = json.loads((outdir / row["id"] / gradebook.RESULTS).read_text(encoding="utf-8"))
+        results = json.loads((gradebook.student_folder(outdir, row["id"]) / gradebook.RESULTS).read_text(encoding="utf-8"))
         extra = results.get("extra_data") or {}
     except (OSError, ValueError, AttributeError):
         return student

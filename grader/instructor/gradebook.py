@@ -5,6 +5,11 @@ STATUSES (massspring.grader.status says what each means); an ``error`` row (the 
 ``missing`` row (on the roster, no submission) have empty scores. ``reason`` says why in one line. Rows are
 sorted by id, so an interrupted-and-resumed batch writes the same file as an uninterrupted one
 (apart from the seconds).
+
+Any id round-trips (``id_cell`` / ``id_of``): one that a spreadsheet would read as a formula
+(starting with = + - @, a tab or a carriage return) or that starts with the quote used to defuse
+those is written with one more leading quote, which ``read`` takes off; commas, quotes and line
+breaks are the csv module's to quote; names that are not valid UTF-8 keep their bytes.
 """
 from __future__ import annotations
 
@@ -17,7 +22,13 @@ from massspring.reference.contract import COMPONENT_NAMES
 
 from massspring.grader.status import ERROR, GRADED, MISSING, PRECEDENCE, STATUSES
 NAME = "gradebook.csv"
-RESULTS = "results.json"  # OUTDIR/<id>/results.json, beside the gradebook
+RESULTS = "results.json"  # OUTDIR/students/<id>/results.json
+STUDENTS = "students"  # one folder per submission, apart from the batch's own files: no id can collide
+
+
+def student_folder(outdir, sid: str) -> Path:
+    """Where one submission's results.json and feedback files go."""
+    return Path(outdir) / STUDENTS / sid
 COLUMNS = ("id", "total", *COMPONENT_NAMES, "status", "seconds", "reason")
 REASON_LIMIT = 300
 
@@ -38,6 +49,18 @@ def cell(text: str) -> str:
     return "'" + text if text[:1] in ("=", "+", "-", "@", "\t", "\r") else text
 
 
+FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+
+
+def id_cell(sid: str) -> str:
+    """An id as written in the CSV: never a formula, and ``id_of`` gives it back exactly."""
+    return "'" + sid if sid[:1] in (*FORMULA_START, "'") else sid
+
+
+def id_of(text: str) -> str:
+    return text[1:] if text[:1] == "'" else text
+
+
 def make_row(sid: str, scores: dict, status: str, reason: str, seconds: float) -> dict:
     """A gradebook row; an ``error`` row (the grader failed) and a ``missing`` one have no score at all, not a zero."""
     graded = status not in (ERROR, MISSING)
@@ -56,13 +79,17 @@ def missing_row(sid: str) -> dict:
 def read(path) -> dict[str, dict]:
     """id -> row of an existing gradebook (empty if there is none or it is unreadable)."""
     try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError):
+        with open(path, encoding="utf-8", errors="surrogateescape", newline="") as f:
+            text = f.read()
+    except OSError:
         return {}
     rows = {}
-    for row in csv.DictReader(io.StringIO(text)):
-        if row.get("id") and row.get("status") in STATUSES:
-            rows[row["id"]] = {c: row.get(c, "") for c in COLUMNS}
+    try:
+        for row in csv.DictReader(io.StringIO(text, newline="")):
+            if row.get("id") and row.get("status") in STATUSES:
+                rows[id_of(row["id"])] = {c: row.get(c, "") or "" for c in COLUMNS} | {"id": id_of(row["id"])}
+    except csv.Error:
+        return {}
     return rows
 
 
@@ -73,6 +100,6 @@ def write(path, rows: dict[str, dict]) -> None:
     writer = csv.DictWriter(out, fieldnames=COLUMNS, lineterminator="\n")
     writer.writeheader()
     for sid in sorted(rows):
-        writer.writerow({c: rows[sid].get(c, "") for c in COLUMNS})
-    with atomic_write(path, encoding="utf-8") as f:
+        writer.writerow({c: rows[sid].get(c, "") for c in COLUMNS} | {"id": id_cell(sid)})
+    with atomic_write(path, encoding="utf-8", errors="surrogateescape", newline="") as f:
         f.write(out.getvalue())

@@ -131,7 +131,7 @@ def why(entry: archive.Entry, row: dict | None, outdir: Path, plan: Plan, earlie
     if row.get("status") == TIMEOUT and WALL_CLOCK_MARK in row.get("reason", ""):
         return "because the wall-clock backstop stopped it (the machine's load or a sleep, not its CPU time)"
     try:
-        extra = json.loads((outdir / entry.id / gradebook.RESULTS).read_text()).get("extra_data") or {}
+        extra = json.loads((gradebook.student_folder(outdir, entry.id) / gradebook.RESULTS).read_text()).get("extra_data") or {}
     except (OSError, ValueError, AttributeError):
         return NOT_GRADED_YET
     if extra.get("digest") != archive.content_digest(entry):

@@ -89,8 +89,8 @@ def write_class(outdir: Path, students: list[Synthetic], roster_rows: list[tuple
                                   "grading": {}}
             if s.finished is not None:
                 data["extra_data"].update(started=s.finished - s.seconds, finished=s.finished)
-            (outdir / s.id).mkdir(exist_ok=True)
-            (outdir / s.id / "results.json").write_text(json.dumps(data))
+            gradebook.student_folder(outdir, s.id).mkdir(parents=True, exist_ok=True)
+            (gradebook.student_folder(outdir, s.id) / "results.json").write_text(json.dumps(data))
     gradebook.write(outdir / gradebook.NAME, rows)
     if roster_rows is not None:
         with open(outdir / "roster.csv", "w", newline="") as f:

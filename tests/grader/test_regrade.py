@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from massspring.grader.instructor import archive, regrade
+from massspring.grader.instructor import archive, gradebook, regrade
 from tests.adversarial.build import add_corpus
 from tests.grader.conftest import copy_scenes
 
@@ -20,8 +20,8 @@ def setup(tmp_path):
     entries = archive.discover(klass)[0]
     plan = regrade.plan(entries, {}, out, scenes)
     for e in entries:  # graded now, as batch records it
-        (out / e.id).mkdir(parents=True)
-        (out / e.id / "results.json").write_text(json.dumps(
+        gradebook.student_folder(out, e.id).mkdir(parents=True)
+        (gradebook.student_folder(out, e.id) / "results.json").write_text(json.dumps(
             {"extra_data": {"status": "graded", "digest": archive.content_digest(e), "grading": plan.fingerprint}}))
     out.mkdir(exist_ok=True)
     regrade.record(out, plan)
@@ -58,9 +58,9 @@ def test_weights_and_grader_changes(setup, monkeypatch):
     monkeypatch.setattr(regrade, "grader_version", lambda: "massspring 9.9, code abc")
     assert reasons(setup)["alice"].startswith("because the grader changed (massspring ")
     assert reasons(setup)["alice"].endswith("-> massspring 9.9, code abc)")
-    data = json.loads((setup["out"] / "alice" / "results.json").read_text())
+    data = json.loads((gradebook.student_folder(setup["out"], "alice") / "results.json").read_text())
     data["extra_data"]["grading"] = {**data["extra_data"]["grading"], "weights": "older", "grader": "massspring 9.9, code abc"}
-    (setup["out"] / "alice" / "results.json").write_text(json.dumps(data))
+    (gradebook.student_folder(setup["out"], "alice") / "results.json").write_text(json.dumps(data))
     assert reasons(setup)["alice"] == "because the weights changed"
 
 
