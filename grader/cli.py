@@ -13,7 +13,7 @@ def add_parsers(sub) -> None:
                                    "drag_damping_force.py, symplectic_euler.py): property checks on each class and, for "
                                    "every test scene, the course oracle's step-by-step comparison with the reference. "
                                    "Exit status 0 once grading is done (whatever the score; see --fail-under), 2 for a usage error.")
-    p.add_argument("submission", nargs="?", help="submission folder (default: student_template/)")
+    p.add_argument("submission", nargs="?", help="submission folder or .zip (default: student_template/)")
     p.add_argument("--reference", action="store_true", help="grade the reference implementation itself")
     p.add_argument("--scenes", metavar="DIR", help="folder of test scenes (default: assets/)")
     p.add_argument("--hidden", action="store_true", help="treat the scenes as hidden (Gradescope visibility)")
@@ -22,38 +22,79 @@ def add_parsers(sub) -> None:
     p.add_argument("--no-free-run", action="store_true", help="skip the informative free-running comparison")
     p.add_argument("--fail-under", type=float, metavar="SCORE",
                    help="exit with status 1 when the total is below SCORE (for a course's CI)")
+    p.add_argument("--html", metavar="OUT.html", help="also write a report with plots of each failing scene "
+                                                     "(self-contained; the plots need the plot extra)")
+    p.add_argument("--watch", action="store_true", help="grade again whenever a file of the folder changes and "
+                                                        "say what changed since the last run; Ctrl-C stops")
     p.set_defaults(run=run_grade)
+    from massspring.grader.student.pack import add_parser as add_pack_parser
+    add_pack_parser(sub)
 
 
 def run_grade(args) -> int:
     from massspring.reference.scene_file import SceneError
 
-    from massspring.grader.report.render import render_text, use_colour, write_json
-    from massspring.grader.runner import grade, reference_runs, reference_submission
-    from massspring.grader.worker.submission import load_submission
-
     from massspring.grader.oracle.stored import stored_only
+    from massspring.grader.unpack import NotGradable, unpacked
+
+    if args.reference and stored_only():
+        raise SceneError("--reference: this build has no reference solution to grade (it grades against stored data)")
+    target = None if args.reference else args.submission or str(package.student_template())
+    is_zip = target is not None and target.lower().endswith(".zip")
+    if is_zip and not os.path.isfile(target):
+        raise SceneError(f"{target}: no such zip")
+    if target is not None and not is_zip and not os.path.isdir(target):
+        raise SceneError(f"{target}: no such submission folder (expected a folder with the four .py files, or a .zip)")
+    if args.watch:
+        if target is None or is_zip:
+            raise SceneError("--watch watches a submission folder (not --reference or a .zip)")
+        from massspring.grader.student.watch import watch
+        return watch(target, lambda: grade_runs(args), lambda runs: grade_once(args, target, runs))
+    runs = grade_runs(args)
+    if not is_zip:
+        report = grade_once(args, target, runs)
+    else:
+        try:
+            with unpacked(target) as folder:
+                report = grade_once(args, str(folder), runs, shown_as=target)
+        except NotGradable as exc:
+            raise SceneError(f"{target}: {exc}") from None
+    if args.fail_under is not None and report.score < args.fail_under - 1e-9:
+        return 1
+    return 0
+
+
+def grade_runs(args):
+    """(reference runs, notes on skipped scenes) of the scenes ``args`` names."""
+    from massspring.reference.scene_file import SceneError
+
+    from massspring.grader.runner import reference_runs
 
     scenes = args.scenes or str(package.assets())
     if not os.path.isdir(scenes):
         raise SceneError(f"{scenes}: no such folder of scenes")
-    if args.reference and stored_only():
-        raise SceneError("--reference: this build has no reference solution to grade (it grades against stored data)")
-    if args.reference:
-        submission = reference_submission()
-    else:
-        folder = args.submission or str(package.student_template())
-        if not os.path.isdir(folder):
-            raise SceneError(f"{folder}: no such submission folder (expected a folder with the four .py files)")
-        submission = load_submission(folder)
     runs, problems = reference_runs(scenes)
     if not runs:
         raise SceneError(f"{scenes}: no test scenes (test*.xml) found")
+    return runs, problems
+
+
+def grade_once(args, folder, runs, shown_as=None):
+    """Grade ``folder`` (None: the reference) on ``runs``; print the report and write what was asked."""
+    from massspring.grader.report.render import render_text, use_colour, write_json
+    from massspring.grader.runner import grade, reference_submission
+    from massspring.grader.worker.submission import load_submission
+
+    runs, problems = runs
+    submission = reference_submission() if folder is None else load_submission(folder)
     report = grade(submission, runs, hidden=args.hidden, free_run=not args.no_free_run)
     report.notes[:0] = problems
+    if shown_as:
+        report.submission = shown_as
     if args.json:
         write_json(report, args.json)
-    print(render_text(report, colour=use_colour(sys.stdout), verbose=args.verbose))
-    if args.fail_under is not None and report.score < args.fail_under - 1e-9:
-        return 1
-    return 0
+    if args.html:
+        from massspring.grader.report.html import write_html
+        write_html(report, args.html)
+    print(render_text(report, colour=use_colour(sys.stdout), verbose=args.verbose), flush=True)
+    return report

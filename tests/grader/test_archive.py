@@ -69,8 +69,8 @@ def test_empty_fake_encrypted_and_linked_zips_are_not_gradable(tmp_path):
 
 
 def test_a_zip_bomb_is_stopped(tmp_path, monkeypatch):
-    import massspring.grader.instructor.archive as archive
-    monkeypatch.setattr(archive, "MAX_BYTES", 1000)
+    import massspring.grader.unpack as unpack
+    monkeypatch.setattr(unpack, "MAX_BYTES", 1000)
     zip_of(tmp_path / "bomb.zip", {"spring_force.py": "#" * 5000})
     with pytest.raises(NotGradable, match="too large"):
         stage(discover(tmp_path)[0][0], tmp_path / "out")
