@@ -1,6 +1,7 @@
 """Gradescope: building the autograder zip, and what its run_autograder runs.
 
-``build_autograder`` writes a zip with ``setup.sh`` (installs the dependencies),
+``build_autograder`` writes a zip with ``setup.sh`` (installs the dependencies, pinned to the
+versions installed where the zip is built),
 ``run_autograder``, ``autograder.json`` (limits) and ``massspring/``: the framework and the
 whole grader without the solution components or the instructor commands, the public scenes
 in ``massspring/assets`` and the extra (usually hidden) scenes in ``massspring/scenes/hidden``,
@@ -17,6 +18,8 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
+import shlex
 import sys
 import tempfile
 import zipfile
@@ -26,10 +29,19 @@ from massspring.reference.atomic import atomic_write
 
 SETUP_SH = """#!/usr/bin/env bash
 # Gradescope runs this once, as root, when the autograder image is built.
+# It installs the versions this autograder was built and checked with ({built}).
 set -euo pipefail
+PINNED=({pinned})
+# the package's own ranges, for an image where a pinned version does not install (another Python)
+RANGES=({ranges})
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends python3 python3-pip python3-venv >/dev/null
-python3 -m pip install --break-system-packages -q {deps} 2>/dev/null || python3 -m pip install -q {deps}
+pip_install() {{ python3 -m pip install --break-system-packages -q "$@" 2>/dev/null || python3 -m pip install -q "$@"; }}
+if ! pip_install "${{PINNED[@]}}"; then
+    echo "setup.sh: WARNING: the pinned versions do not install here ($(python3 --version 2>&1));" >&2
+    echo "setup.sh: installing the newest versions within massspring's ranges instead" >&2
+    pip_install "${{RANGES[@]}}"
+fi
 """
 
 RUN_AUTOGRADER = """#!/usr/bin/env bash
@@ -48,9 +60,31 @@ PYTHONPATH="$SOURCE" exec "$PYTHON" -m massspring.grader.instructor.gradescope -
 """
 
 
-def _dependencies() -> str:
+def pinned_dependencies() -> list[str]:
+    """massspring's requirements pinned to the versions installed here (what the zip is built
+    and checked with); a requirement that is not installed keeps its range."""
+    from importlib import metadata
+
     from massspring.grader.instructor.project import dependencies
-    return " ".join(f"'{d}'" for d in dependencies())
+
+    pinned = []
+    for requirement in dependencies():
+        name = re.match(r"[A-Za-z0-9._-]+", requirement).group(0)
+        try:
+            pinned.append(f"{name}=={metadata.version(name)}")
+        except metadata.PackageNotFoundError:
+            pinned.append(requirement)
+    return pinned
+
+
+def setup_sh() -> str:
+    import platform
+
+    from massspring.grader.instructor.project import dependencies
+
+    quoted = lambda items: " ".join(shlex.quote(i) for i in items)  # noqa: E731
+    built = f"Python {platform.python_version()}"
+    return SETUP_SH.format(built=built, pinned=quoted(pinned_dependencies()), ranges=quoted(dependencies()))
 
 
 def build_autograder(outzip: Path, public: Path, hidden: Path | None, timeout: float = 600.0,
@@ -67,7 +101,7 @@ def build_autograder(outzip: Path, public: Path, hidden: Path | None, timeout: f
         store_scenes(public, source / "assets")
         if hidden is not None:
             store_scenes(hidden, source / "scenes" / "hidden")
-        (root / "setup.sh").write_text(SETUP_SH.format(deps=_dependencies()))
+        (root / "setup.sh").write_text(setup_sh())
         (root / "run_autograder").write_text(RUN_AUTOGRADER)
         (root / "autograder.json").write_text(json.dumps({"timeout": timeout, "memory_mb": memory_mb}) + "\n")
         with atomic_write(outzip, "wb") as out, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
@@ -118,7 +152,8 @@ def grade_gradescope(root: Path) -> dict:
         row = grade_entry(entry, 0, ctx)
         data = json.loads((outdir / "submission" / "results.json").read_text())
         if problems:
-            data["output"] = data.get("output", "") + "\n" + "\n".join(problems)
+            from massspring.grader.report.render import markdown_text
+            data["output"] = data.get("output", "") + "\n\n" + "\n".join(f"- {markdown_text(p)}" for p in problems)
         from massspring.grader.report.render import write_json_data
         write_json_data(data, results / "results.json")
         return row

@@ -64,8 +64,17 @@ def _worth_showing(failed: list) -> list:
         + scenes[:SCENE_FAILURES_SHOWN]
 
 
+VISIBLE = "visible"
+# Gradescope's results.json, top level: students see the visible tests at once; the grader's own
+# log (stdout) is for staff; "output" and each test's "output" are Markdown and plain text.
+GRADESCOPE_TOP = {"visibility": VISIBLE, "stdout_visibility": "hidden", "output_format": "md",
+                  "test_output_format": "text", "test_name_format": "text"}
+
+
 def to_gradescope(report: GradeReport) -> dict:
-    """Gradescope's results.json schema."""
+    """Gradescope's results.json schema. Each test keeps its visibility from weights.json (hidden
+    scenes: after_published), and the overall feedback counts only what students see now, so
+    no hidden scene's points show before grades are published."""
     tests = []
     for number, r in enumerate(report.results, 1):
         output = r.outcome.message or "passed"
@@ -73,11 +82,35 @@ def to_gradescope(report: GradeReport) -> dict:
             output += "\n\nYour code printed:\n" + r.outcome.output
         tests.append({"name": f"{r.component}: {r.name}", "number": str(number), "score": round(r.score, 6),
                       "max_score": round(r.max_score, 6), "status": "passed" if r.outcome.passed else "failed",
-                      "output": output, "tags": [r.component, r.kind], "visibility": r.visibility})
-    summary = "; ".join(f"{c} {report.component_score(c)[0]:.2f}/{report.component_score(c)[1]:g}"
-                        for c in COMPONENT_NAMES)
-    return {"score": round(report.score, 6), "execution_time": round(report.seconds, 3),
-            "output": summary + ("\n" + "\n".join(report.notes) if report.notes else ""), "tests": tests}
+                      "output": output, "output_format": "text", "tags": [r.component, r.kind],
+                      "visibility": r.visibility})
+    return {"score": round(report.score, 6), "execution_time": round(report.seconds, 3), **GRADESCOPE_TOP,
+            "output": gradescope_markdown(report), "tests": tests}
+
+
+def gradescope_markdown(report: GradeReport) -> str:
+    """The overall feedback on Gradescope: the score per part over the checks students see now."""
+    shown = [r for r in report.results if r.visibility == VISIBLE]
+    later = [r for r in report.results if r.visibility != VISIBLE]
+    got, out_of = sum(r.score for r in shown), sum(r.max_score for r in shown)
+    lines = [f"**{'Visible checks' if later else 'Total'}: {got:.2f} / {out_of:g}**", "",
+             "| part | score | checks passing |", "|---|---|---|"]
+    for component in COMPONENT_NAMES:
+        mine = [r for r in shown if r.component == component]
+        passing = sum(r.outcome.passed for r in mine)
+        lines.append(f"| {component} | {sum(r.score for r in mine):.2f} / {sum(r.max_score for r in mine):g} "
+                     f"| {passing} of {len(mine)} |")
+    if later:
+        lines += ["", f"{len(later)} hidden scene check(s) worth {sum(r.max_score for r in later):g} points "
+                      "are graded too; their results appear when grades are published."]
+    if report.notes:
+        lines += ["", "Notes (not scored):", ""] + [f"- {markdown_text(n)}" for n in report.notes]
+    return "\n".join(lines)
+
+
+def markdown_text(text: str) -> str:
+    """``text`` shown literally in Markdown (names such as scene.x_i would turn italic)."""
+    return "".join("\\" + ch if ch in "\\`*_[]<>#|" else ch for ch in text)
 
 
 def write_json(report: GradeReport, path: str) -> None:
@@ -107,8 +140,8 @@ def not_gradable_markdown(sid: str, reason: str) -> str:
 
 
 def not_gradable_gradescope(reason: str) -> dict:
-    return {"score": 0.0, "execution_time": 0.0, "tests": [],
-            "output": f"The submission could not be graded: {reason}."}
+    return {"score": 0.0, "execution_time": 0.0, **GRADESCOPE_TOP, "tests": [],
+            "output": f"The submission could not be graded: {markdown_text(reason)}."}
 
 
 def write_json_data(data: dict, path) -> None:

@@ -65,6 +65,45 @@ def test_run_autograder_grades_the_submission(autograder, tmp_path):
     assert results["score"] == pytest.approx(100.0) and results["extra_data"]["status"] == "graded"
     hidden = [t for t in results["tests"] if "hidden/" in t["name"]]
     assert hidden and {t["visibility"] for t in hidden} == {"after_published"}
+    assert {t["visibility"] for t in results["tests"] if t not in hidden} == {"visible"}
+    assert (results["visibility"], results["stdout_visibility"], results["output_format"]) == ("visible", "hidden", "md")
+    # the hidden spring scene is worth half of SpringForce's 0.6 * 35 scene points and a third of
+    # SymplecticEuler's 0.6 * 30 (three symplectic scenes): 10.5 + 6 = 16.5 of the 100 stay unseen
+    assert "**Visible checks: 83.50 / 83.5**" in results["output"]
+    assert "| SpringForce | 24.50 / 24.5 |" in results["output"] and "16.5 points" in results["output"]
+    assert "test90" not in results["output"]
+
+
+def fake_tools(folder, pinned_installs: bool):
+    """apt-get and python3 stand-ins that log their arguments; python3 refuses pinned versions
+    unless ``pinned_installs``."""
+    folder.mkdir()
+    log = folder / "log"
+    (folder / "apt-get").write_text(f'#!/bin/sh\necho "apt-get $*" >> {log}\n')
+    refuse = "" if pinned_installs else 'case "$*" in *==*) exit 1;; esac\n'
+    (folder / "python3").write_text(f'#!/bin/sh\necho "python3 $*" >> {log}\n{refuse}exit 0\n')
+    for tool in ("apt-get", "python3"):
+        os.chmod(folder / tool, 0o755)
+    return log
+
+
+@pytest.mark.parametrize("pinned_installs", [True, False])
+def test_setup_sh_installs_the_versions_the_zip_was_built_with(autograder, tmp_path, pinned_installs):
+    from importlib import metadata
+    with zipfile.ZipFile(autograder) as z:
+        (tmp_path / "setup.sh").write_bytes(z.read("setup.sh"))
+    log = fake_tools(tmp_path / "bin", pinned_installs)
+    done = subprocess.run(["bash", str(tmp_path / "setup.sh")], capture_output=True, text=True, timeout=60,
+                          env={**os.environ, "PATH": f"{tmp_path / 'bin'}:{os.environ['PATH']}"})
+    assert done.returncode == 0, done.stderr
+    installs = [line for line in log.read_text().splitlines() if line.startswith("python3 -m pip install")]
+    pins = [f"{name}=={metadata.version(name)}" for name in ("numpy", "lxml", "hypothesis", "scipy")]
+    assert all(pin in installs[0].split() for pin in pins)
+    if pinned_installs:
+        assert len(installs) == 1 and "WARNING" not in done.stderr
+    else:  # both pip spellings refused the pins: the ranges, and a warning in the build log
+        assert "WARNING: the pinned versions do not install here" in done.stderr
+        assert "numpy>=1.25" in installs[-1] and "==" not in installs[-1]
 
 
 def test_a_submission_cannot_write_its_own_results(autograder, tmp_path):
