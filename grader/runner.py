@@ -24,6 +24,7 @@ from massspring.grader.checks.integrator_checks import INTEGRATOR_CHECKS
 from massspring.grader.report.results import CheckResult, GradeReport, assign_points, load_weights
 from massspring.grader.oracle.scene_checks import ReferenceRun, compare_steps, free_run_divergence, scene_name
 from massspring.grader.oracle.scene_steps import STEP_RULES, LocalEvaluator, candidate_steps
+from massspring.grader.oracle.step_trace import StepTrace
 from massspring.grader.worker.submission import Submission, load_submission
 
 PROPERTY_CHECKS = {**FORCE_CHECKS, **INTEGRATOR_CHECKS}
@@ -120,8 +121,13 @@ def grade(submission: Submission, runs: list[ReferenceRun], hidden: bool = False
 
             def check(run=run, info=info, secret=secret):
                 who = f"{component} in {run.name}"
-                info.update(compare_steps(run, candidate_steps(run, component, evaluator, who), who, secret))
+                info["trace"] = trace = StepTrace(run, secret)  # for reports: residuals, states if public
+                info.update(compare_steps(run, candidate_steps(run, component, evaluator, who), who, secret,
+                                          observe=trace.observe))
             outcome = run_guarded(f"scene {run.name}", check, limit, quiet=secret)
+            trace = info.pop("trace", None)
+            if trace is not None and not outcome.passed:
+                info["trace"] = trace.summary()
             if outcome.passed and info.get("note"):
                 outcome.message = info["note"]
             results.append(CheckResult(component, f"scene {run.name}", "scene", outcome,

@@ -3,8 +3,9 @@
 The main process computes (or loads) the reference runs once, then forks one trusted
 grading process per submission, ``jobs`` at a time. Each stages the submission into a
 private folder (grader.archive), starts its sandboxed worker (grader.remote, grader.sandbox)
-and runs the same checks as ``massspring grade`` against it; it writes OUTDIR/<id>/results.json
-and feedback.md atomically and hands its gradebook row back. The main process rewrites
+and runs the same checks as ``massspring grade`` against it; it writes OUTDIR/<id>/results.json,
+feedback.md and feedback.html (plots, grader.report.html) atomically and hands its gradebook
+row back. The main process rewrites
 OUTDIR/gradebook.csv atomically after every row, so killing the batch loses no finished
 result, and running the same command again grades only what is missing or stale, and says why
 (grader.regrade; ``--force``: all; ``--only ID``: that one). ``--roster`` adds a missing row per
@@ -32,6 +33,7 @@ from massspring.grader.instructor import archive
 from massspring.grader.instructor import class_report, gradebook, regrade, roster as rosters
 from massspring.grader.checks.guard import SubmissionProcessError
 from massspring.grader.status import ERROR, MISSING, NOT_GRADABLE, STATUSES, TIMED_OUT, TIMEOUT, internal_reason
+from massspring.grader.report.html import html_page, not_gradable_html
 from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
     write_json_data, write_text
 from massspring.reference import package
@@ -39,7 +41,7 @@ from massspring.grader.sandbox.launch import Framework, Limits, _set_parent_deat
 from massspring.reference.contract import FILES
 from massspring.grader.worker.submission import Submission
 
-RESULTS, FEEDBACK, GRADEBOOK = gradebook.RESULTS, "feedback.md", gradebook.NAME
+RESULTS, FEEDBACK, FEEDBACK_HTML, GRADEBOOK = gradebook.RESULTS, "feedback.md", "feedback.html", gradebook.NAME
 PARENT_MARGIN = 120.0  # seconds past --timeout before a stuck grading process is killed
 
 
@@ -108,15 +110,17 @@ def grade_entry(entry: archive.Entry, slot: int, ctx: _Context) -> dict:
     return row
 
 
-def write_outputs(outdir: Path, sid: str, data: dict, feedback: str) -> None:
+def write_outputs(outdir: Path, sid: str, data: dict, feedback: dict) -> None:
+    """results.json, and each feedback file (feedback.md, feedback.html) from its text."""
     out = Path(outdir) / sid
     out.mkdir(parents=True, exist_ok=True)
     write_json_data(data, out / RESULTS)
-    write_text(feedback, out / FEEDBACK)
+    for name, text in feedback.items():
+        write_text(text, out / name)
 
 
 def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str | None = None, stage=None):
-    """Grade one submission in the sandbox: (gradebook row, results.json data, feedback.md text).
+    """Grade one submission in the sandbox: (gradebook row, results.json data, {feedback file: text}).
 
     Writes nothing outside ``ctx.work_root``, so it runs the same on a cluster worker
     (grader.cluster), where ``digest`` is the one computed from the original entry and ``stage``
@@ -136,7 +140,8 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
             data["extra_data"] = {"status": NOT_GRADABLE, "reason": reason, "digest": digest,
                                   "grading": ctx.grading, "started": wall, "finished": time.time()}
             return (gradebook.make_row(entry.id, {}, NOT_GRADABLE, reason, time.monotonic() - started),
-                    data, not_gradable_markdown(entry.id, reason))
+                    data, {FEEDBACK: not_gradable_markdown(entry.id, reason),
+                           FEEDBACK_HTML: not_gradable_html(entry.id, reason)})
         session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
                                    budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
                                    parent_dir=ctx.work_root)
@@ -155,7 +160,7 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
                               "started": wall, "finished": time.time()}
         scores = {c: report.component_score(c)[0] for c in COMPONENT_NAMES}
         return (gradebook.make_row(entry.id, scores, status, reason, time.monotonic() - started),
-                data, render_markdown(report, status, reason))
+                data, {FEEDBACK: render_markdown(report, status, reason), FEEDBACK_HTML: html_page(report)})
     finally:
         remove_tree(stage_dir)
 

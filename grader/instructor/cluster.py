@@ -7,7 +7,7 @@ each submission is shipped as its bytes (a zip as it is, a folder as its regular
 the worker recreates it in its private work folder and runs ``batch.grade_entry_data``, the
 function the local pool runs: the submission in its own sandboxed, resource-limited process,
 the comparing and scoring in the task's (trusted) process. The task returns plain data (the
-row, results.json's data, feedback.md's text), which the submitting process writes exactly
+row, results.json's data, the feedback files' texts), which the submitting process writes exactly
 as in local mode, so resume and ``--only`` behave the same.
 
 A task that raises is retried RETRIES times (dask ``retries=``); a task whose worker dies is

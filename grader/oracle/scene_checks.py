@@ -144,7 +144,7 @@ def _vec(a: np.ndarray, i: int) -> str:
     return f"({a[2 * i]:.12g}, {a[2 * i + 1]:.12g})"
 
 
-def compare_steps(run: ReferenceRun, steps, who: str, hidden: bool = False) -> dict:
+def compare_steps(run: ReferenceRun, steps, who: str, hidden: bool = False, observe=None) -> dict:
     """Compare the candidate's steps with the reference's; raise CheckFailed at the first wrong one.
 
     ``steps`` yields ``(k0, x1, v1, problem)``: the candidate's states after stepping from
@@ -152,6 +152,8 @@ def compare_steps(run: ReferenceRun, steps, who: str, hidden: bool = False) -> d
     those rows are compared (the candidate failed at the frame after them), or None. Returns
     informative figures (steps graded, largest residuals) when the scene passes. With
     ``hidden``, messages name the step, particle and residuals but never a reference state.
+    ``observe(k0, x1, v1, mx, mv)``, if given, sees each compared chunk with its largest
+    residual per step before any verdict (grader.oracle.step_trace keeps them for reports).
     """
     graded = run.graded_steps
     total_x = total_v = worst_x = worst_v = 0.0
@@ -162,6 +164,8 @@ def compare_steps(run: ReferenceRun, steps, who: str, hidden: bool = False) -> d
             dx, dv = x1 - run.x[k0 + 1:k0 + 1 + n], v1 - run.v[k0 + 1:k0 + 1 + n]
             rx, rv = np.hypot(dx[:, 0::2], dx[:, 1::2]), np.hypot(dv[:, 0::2], dv[:, 1::2])
             mx, mv = rx.max(1, initial=0), rv.max(1, initial=0)
+            if observe is not None:
+                observe(k0, x1, v1, mx, mv)
             right = (mx < MAX_RESIDUAL) & (mv < MAX_RESIDUAL)  # also catches NaN
             if not right.all():
                 i = int(np.argmin(right))

@@ -87,6 +87,7 @@ def test_one_row_per_submission(batch):
     assert len(lines) == len(expected) + 1 and lines[1:] == sorted(lines[1:])
     for sid in expected:
         assert (batch["out"] / sid / "results.json").is_file() and (batch["out"] / sid / "feedback.md").is_file()
+        assert (batch["out"] / sid / "feedback.html").read_text().startswith("<!doctype html>")
 
 
 @pytest.mark.parametrize("name", sorted(ADVERSARIAL))
@@ -142,6 +143,12 @@ def test_hidden_scene_feedback_shows_no_reference_state(batch):
     feedback = (batch["out"] / "spring_sign_flipped" / "feedback.md").read_text()
     hidden_lines = [line for line in feedback.splitlines() if "Hidden/" in line]
     assert not any("expected (" in line for line in hidden_lines)
+    page = (batch["out"] / "spring_sign_flipped" / "feedback.html").read_text()
+    sections = {s.split("</h3>")[0]: s for s in page.split("<div class='scene'><h3>")[1:]}
+    hidden_html = [s for name, s in sections.items() if "Hidden/" in name]
+    assert hidden_html and all("only its residuals" in s and "expected after it" not in s
+                               and "expected (" not in s for s in hidden_html)
+    assert any("SpringTests/" in name and "expected after it" in s for name, s in sections.items())
 
 
 def test_the_summary_reports_distribution_statuses_and_slowest(batch):
