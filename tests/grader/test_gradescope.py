@@ -116,3 +116,11 @@ def test_a_submission_cannot_write_its_own_results(autograder, tmp_path):
     results = run_autograder(autograder, tmp_path, files)
     assert results["score"] < 100 and results["extra_data"]["status"] == "integrity"
     assert "outside its own folder" in results["extra_data"]["reason"]
+
+
+def test_an_ungradable_submission_has_the_same_top_level_fields():
+    from massspring.grader.report.render import not_gradable_gradescope
+    data = not_gradable_gradescope("the zip is encrypted ('spring_force.py')")
+    assert (data["visibility"], data["stdout_visibility"], data["output_format"]) == ("visible", "hidden", "md")
+    assert data["score"] == 0 and data["tests"] == []
+    assert "spring\\_force.py" in data["output"]  # Markdown would turn _force_ italic
