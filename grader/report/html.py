@@ -23,7 +23,7 @@ from massspring.reference.contract import COMPONENT_NAMES
 from massspring.grader.report.results import GradeReport
 from massspring.grader.status import NOT_IMPLEMENTED
 
-PLOTTED_SCENES = 12  # failing scenes drawn; the rest are listed with their messages
+PLOTTED_SCENES = 8  # failing scenes drawn (about 0.2 s each on an idle core); the rest are listed with their messages
 RESIDUAL_FLOOR = 1e-18  # a residual of exactly 0 is drawn here (a log scale has no 0)
 
 STYLE = """
@@ -58,41 +58,37 @@ def _vec(a) -> str:
 
 
 def _png(fig) -> str:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
     buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=80)
-    import matplotlib.pyplot as plt
-    plt.close(fig)
+    FigureCanvasAgg(fig).print_png(buffer)
     return base64.b64encode(buffer.getvalue()).decode("ascii")
 
 
-def residual_figure(trace: dict):
+def draw_residuals(ax, trace: dict) -> None:
     """Largest position and velocity residual per step, log scale, with the tolerance."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6.4, 3.0))
     steps = np.arange(1, len(trace["res_x"]) + 1)
     for values, label, style in ((trace["res_x"], "position", "o-"), (trace["res_v"], "velocity", "s--")):
         shown = np.where(np.isfinite(values), np.maximum(values, RESIDUAL_FLOOR), np.nan)
         ax.semilogy(steps, shown, style, markersize=3, linewidth=1, label=f"{label} residual")
     ax.axhline(trace["tolerance"], color="#a3161b", linewidth=1, label=f"tolerance {trace['tolerance']:g}")
     if trace["first_wrong"]:
-        ax.axvline(trace["first_wrong"], color="#888", linestyle=":", linewidth=1, label=f"first wrong step {trace['first_wrong']}")
+        ax.axvline(trace["first_wrong"], color="#888", linestyle=":", linewidth=1,
+                   label=f"first wrong step {trace['first_wrong']}")
     ax.set_xlim(0.5, max(len(steps), 2) + 0.5)
     ax.xaxis.get_major_locator().set_params(integer=True)
     ax.set_xlabel("step (grading stops at the first wrong one)")
     ax.set_ylabel("largest residual (any particle)")
-    ax.set_ylim(bottom=RESIDUAL_FLOOR / 10)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    return fig
+    ax.set_ylim(RESIDUAL_FLOOR / 10, 1e3)
+    decades = [10.0 ** e for e in range(-18, 3, 4)]
+    ax.set_yticks(decades, [f"{d:.0e}".replace("e+0", "e").replace("e-0", "e-") for d in decades])  # plain text: mathtext is slow
+    ax.minorticks_off()
+    ax.legend(fontsize=7, loc="upper left")
 
 
-def trajectory_figure(trace: dict):
+def draw_trajectory(ax, trace: dict) -> None:
     """The wrong particle's reference path around the first wrong step, and the student's
     steps, each taken from the reference's frame before it (as the oracle grades)."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
     path = trace["reference_path"]
     ax.plot(path[:, 0], path[:, 1], "o-", color="#1f5fa8", markersize=3, linewidth=1, label="reference")
     first = trace["first_wrong"]
@@ -104,15 +100,27 @@ def trajectory_figure(trace: dict):
                 label="your steps, each from the reference's frame" if n == 0 else None)
         ax.plot(got[0], got[1], "x", color="#a3161b" if wrong else "#d9822b", markersize=9 if wrong else 5,
                 label=f"your step {step} (first wrong)" if wrong else None)
-    state = trace["state"]
-    ax.plot(*state["expected_x"], "o", markerfacecolor="none", markeredgecolor="#1f5fa8", markersize=10,
+    ax.plot(*trace["state"]["expected_x"], "o", markerfacecolor="none", markeredgecolor="#1f5fa8", markersize=10,
             label=f"reference after step {first}")
     ax.set_title(f"particle {trace['particle']}, steps {frames[0] + 1} to {frames[-1]}", fontsize=9)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.ticklabel_format(useOffset=False)
     ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
+
+
+def scene_figure(trace: dict):
+    """One figure per scene (one image to render): the residuals, and for a public scene with a
+    wrong step the trajectory beside them. A bare Figure: no pyplot state, no window."""
+    from matplotlib.figure import Figure
+
+    both = not trace["hidden"] and "state" in trace
+    fig = Figure(figsize=(11.0 if both else 5.6, 3.6), dpi=72)
+    axes = fig.subplots(1, 2 if both else 1, squeeze=False)[0]
+    fig.subplots_adjust(left=0.09 if both else 0.16, right=0.98, bottom=0.15, top=0.92, wspace=0.28)
+    draw_residuals(axes[0], trace)
+    if both:
+        draw_trajectory(axes[1], trace)
     return fig
 
 
@@ -137,11 +145,10 @@ def _scene_section(r, plots: bool) -> str:
     if trace["hidden"]:
         parts.append("<p>This scene is hidden: only its residuals are shown, never its states.</p>")
     if plots and len(trace["res_x"]):
-        parts.append(f"<img alt='residual per step' src='data:image/png;base64,{_png(residual_figure(trace))}'>")
+        both = not trace["hidden"] and "state" in trace
+        alt = "residual per step" + (", and the trajectory around the first wrong step" if both else "")
+        parts.append(f"<img alt='{alt}' src='data:image/png;base64,{_png(scene_figure(trace))}'>")
     if not trace["hidden"] and "state" in trace:
-        if plots:
-            parts.append(f"<img alt='trajectory around the first wrong step' "
-                         f"src='data:image/png;base64,{_png(trajectory_figure(trace))}'>")
         parts.append(_state_table(trace))
     return "".join(parts) + "</div>"
 

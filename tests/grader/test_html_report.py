@@ -72,7 +72,7 @@ def test_the_page_is_self_contained_with_plots_for_public_and_residuals_for_hidd
     assert all(base64.b64decode(data).startswith(b"\x89PNG\r\n\x1a\n") for _, data in images)
     by_scene = sections(page)
     public, hidden = by_scene["SpringTests/test00symplectic"], by_scene["Hidden/test90symplectic"]
-    assert "alt='residual per step'" in public and "alt='trajectory around the first wrong step'" in public
+    assert "alt='residual per step, and the trajectory around the first wrong step'" in public
     assert "1.4995" in public and "expected after it" in public
     assert "alt='residual per step'" in hidden and "trajectory" not in hidden
     assert "1.4995" not in hidden and "1.5005" not in hidden and "only its residuals" in hidden
