@@ -83,7 +83,7 @@ def draw_residuals(ax, trace: dict) -> None:
     decades = [10.0 ** e for e in range(-18, 3, 4)]
     ax.set_yticks(decades, [f"{d:.0e}".replace("e+0", "e").replace("e-0", "e-") for d in decades])  # plain text: mathtext is slow
     ax.minorticks_off()
-    ax.legend(fontsize=7, loc="upper left")
+    ax.legend(fontsize=7, loc="center right")  # right steps sit low, wrong ones high: the middle is free
 
 
 def draw_trajectory(ax, trace: dict) -> None:
