@@ -33,7 +33,7 @@ from massspring.grader.instructor import archive
 from massspring.grader.instructor import class_report, gradebook, regrade, roster as rosters
 from massspring.grader.checks.guard import SubmissionProcessError
 from massspring.grader.status import ERROR, MISSING, NOT_GRADABLE, STATUSES, TIMED_OUT, TIMEOUT, internal_reason
-from massspring.grader.report.html import html_page, not_gradable_html
+from massspring.grader.report.html import html_page, not_gradable_html, prepare_plotting
 from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
     write_json_data, write_text
 from massspring.reference import package
@@ -308,6 +308,7 @@ def _grade_all(todo: list, rows: dict, options: BatchOptions) -> None:
         from massspring.grader.instructor.cluster import schedule
         _collect(schedule(todo, runs, options, regrade.fingerprint(options.scenes)), rows, options, len(todo))
         return
+    prepare_plotting()  # once here, not in every forked grading process (feedback.html)
     work_root, framework = make_work_root()
     try:
         ctx = _Context(runs, framework, options, private_roots(options, work_root), work_root, os.getpid(),

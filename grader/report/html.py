@@ -49,6 +49,14 @@ def plotting_available() -> bool:
     return True
 
 
+def prepare_plotting() -> None:
+    """Load matplotlib and its fonts once by drawing a small figure: processes forked after
+    this (batch's grading processes) inherit them instead of each loading them again."""
+    if plotting_available():
+        _png(scene_figure({"res_x": np.ones(1), "res_v": np.ones(1), "tolerance": 1e-10, "first_wrong": 1,
+                           "hidden": True}))
+
+
 def _e(text) -> str:
     return html.escape(str(text), quote=True)
 
