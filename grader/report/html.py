@@ -13,11 +13,11 @@ from __future__ import annotations
 import base64
 import html
 import io
-import os
 from collections import defaultdict
 
 import numpy as np
 
+from massspring.reference.atomic import atomic_write
 from massspring.reference.contract import COMPONENT_NAMES
 
 from massspring.grader.report.results import GradeReport
@@ -216,11 +216,8 @@ def html_page(report: GradeReport, plots: bool | None = None) -> str:
 
 def write_html(report: GradeReport, path, plots: bool | None = None) -> None:
     """Write the page atomically (a crash never leaves half a file)."""
-    path = os.fspath(path)
-    tmp = path + ".partial"
-    with open(tmp, "w", encoding="utf-8") as f:
+    with atomic_write(path, encoding="utf-8") as f:
         f.write(html_page(report, plots))
-    os.replace(tmp, path)
 
 
 def not_gradable_html(sid: str, reason: str) -> str:

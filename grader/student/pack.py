@@ -8,12 +8,12 @@ the same files twice gives the same bytes.
 """
 from __future__ import annotations
 
-import os
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from massspring.reference import package
+from massspring.reference.atomic import atomic_write
 from massspring.reference.contract import COMPONENTS
 
 from massspring.grader.worker.submission import load_submission
@@ -64,18 +64,12 @@ def check_folder(folder) -> PackCheck:
 def write_zip(folder, out) -> Path:
     """The four files of ``folder`` at the root of the zip ``out``, written atomically."""
     folder, out = Path(folder), Path(out)
-    partial = out.with_name(out.name + ".partial")
-    try:
-        with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as z:
-            for c in COMPONENTS:
-                info = zipfile.ZipInfo(c.file, date_time=ZIP_DATE)
-                info.external_attr = 0o100644 << 16  # a regular file, readable by the grader
-                info.compress_type = zipfile.ZIP_DEFLATED
-                z.writestr(info, (folder / c.file).read_bytes())
-        os.replace(partial, out)
-    except BaseException:
-        partial.unlink(missing_ok=True)
-        raise
+    with atomic_write(out, "wb") as f, zipfile.ZipFile(f, "w", zipfile.ZIP_DEFLATED) as z:
+        for c in COMPONENTS:
+            info = zipfile.ZipInfo(c.file, date_time=ZIP_DATE)
+            info.external_attr = 0o100644 << 16  # a regular file, readable by the grader
+            info.compress_type = zipfile.ZIP_DEFLATED
+            z.writestr(info, (folder / c.file).read_bytes())
     return out
 
 
