@@ -4,8 +4,9 @@ The main process computes (or loads) the reference runs once, then forks one tru
 grading process per submission, ``jobs`` at a time. Each stages the submission into a
 private folder (grader.archive), starts its sandboxed worker (grader.remote, grader.sandbox)
 and runs the same checks as ``massspring grade`` against it; it writes
-OUTDIR/students/<id>/results.json and feedback.md atomically (a folder of their own, so no id
-can collide with the gradebook) and hands its gradebook row back. The main process rewrites
+OUTDIR/students/<id>/results.json, feedback.md and feedback.html (plots, grader.report.html)
+atomically (a folder of their own, so no id can collide with the gradebook) and hands its
+gradebook row back. The main process rewrites
 OUTDIR/gradebook.csv atomically after every row, so killing the batch loses no finished
  result, and running the same command again grades only what is missing or stale, and says why
 (grader.instructor.regrade; ``--force``: all; ``--only ID``: that one), and what the wall-clock
@@ -36,6 +37,7 @@ from massspring.grader.instructor import archive
 from massspring.grader.instructor import class_report, gradebook, regrade, roster as rosters
 from massspring.grader.checks.guard import WALL, WALL_CLOCK_MARK, SubmissionProcessError, TimeLimit
 from massspring.grader.status import ERROR, MISSING, NOT_GRADABLE, STATUSES, TIMED_OUT, TIMEOUT, internal_reason
+from massspring.grader.report.html import html_page, not_gradable_html, prepare_plotting
 from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
     write_json_data, write_text
 from massspring.reference import package
@@ -45,7 +47,7 @@ from massspring.grader.sandbox.launch import Framework, Limits, _set_parent_deat
 from massspring.reference.contract import FILES
 from massspring.grader.worker.submission import Submission
 
-RESULTS, FEEDBACK, GRADEBOOK = gradebook.RESULTS, "feedback.md", gradebook.NAME
+RESULTS, FEEDBACK, FEEDBACK_HTML, GRADEBOOK = gradebook.RESULTS, "feedback.md", "feedback.html", gradebook.NAME
 NO_OS_SANDBOX = ("without the OS sandbox (--no-os-sandbox) the only walls are resource limits, a user id of its "
                  "own when run as root, and Python-level rules inside the submission's own interpreter: the "
                  "solution, the class folder and the network stay on its file system, and code that gets past "
@@ -138,15 +140,17 @@ def grade_entry(entry: archive.Entry, slot: int, ctx: _Context) -> dict:
     return row
 
 
-def write_outputs(outdir: Path, sid: str, data: dict, feedback: str) -> None:
+def write_outputs(outdir: Path, sid: str, data: dict, feedback: dict) -> None:
+    """results.json, and each feedback file (feedback.md, feedback.html) from its text."""
     out = gradebook.student_folder(outdir, sid)
     out.mkdir(parents=True, exist_ok=True)
     write_json_data(data, out / RESULTS)
-    write_text(feedback, out / FEEDBACK)
+    for name, text in feedback.items():
+        write_text(text, out / name)
 
 
 def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str | None = None, stage=None):
-    """Grade one submission in the sandbox: (gradebook row, results.json data, feedback.md text).
+    """Grade one submission in the sandbox: (gradebook row, results.json data, {feedback file: text}).
 
     Writes nothing outside ``ctx.work_root``, so it runs the same on a cluster worker
     (grader.cluster), where ``digest`` is the one computed from the original entry and ``stage``
@@ -166,7 +170,8 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
             data["extra_data"] = {"status": NOT_GRADABLE, "reason": reason, "digest": digest,
                                   "grading": ctx.grading, "started": wall, "finished": time.time()}
             return (gradebook.make_row(entry.id, {}, NOT_GRADABLE, reason, time.monotonic() - started),
-                    data, not_gradable_markdown(entry.id, reason))
+                    data, {FEEDBACK: not_gradable_markdown(entry.id, reason),
+                           FEEDBACK_HTML: not_gradable_html(entry.id, reason)})
         session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
                                    budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
                                    parent_dir=ctx.work_root, wall_budget=ctx.options.wall_budget,
@@ -188,7 +193,7 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str
                               "started": wall, "finished": time.time()}
         scores = {c: report.component_score(c)[0] for c in COMPONENT_NAMES}
         return (gradebook.make_row(entry.id, scores, status, reason, time.monotonic() - started),
-                data, render_markdown(report, status, reason))
+                data, {FEEDBACK: render_markdown(report, status, reason), FEEDBACK_HTML: html_page(report)})
     finally:
         remove_tree(stage_dir)
 
@@ -342,6 +347,7 @@ def _grade_all(todo: list, rows: dict, options: BatchOptions) -> None:
         from massspring.grader.instructor.cluster import schedule
         _collect(schedule(todo, runs, options, regrade.fingerprint(options.scene_folders)), rows, options, len(todo))
         return
+    prepare_plotting()  # once here, not in every forked grading process (feedback.html)
     work_root, framework = make_work_root()
     try:
         ctx = _Context(runs, framework, options, private_roots(options, work_root), work_root, os.getpid(),
