@@ -66,9 +66,9 @@ def test_weights_and_grader_changes(setup, monkeypatch):
 
 def test_rows_the_grader_failed_on_and_old_results(setup):
     setup["rows"]["alice"].update(status="error", reason="internal grader error: KeyError")
-    data = json.loads((setup["out"] / "bob" / "results.json").read_text())
+    data = json.loads((gradebook.student_folder(setup["out"], "bob") / "results.json").read_text())
     data["extra_data"]["grading"] = "0123abcd"  # a batch from before grading was recorded by part
-    (setup["out"] / "bob" / "results.json").write_text(json.dumps(data))
+    (gradebook.student_folder(setup["out"], "bob") / "results.json").write_text(json.dumps(data))
     why = reasons(setup)
     assert why["alice"] == "because the grader failed on it last time"
     assert "before batch recorded" in why["bob"]
