@@ -1,11 +1,13 @@
 """``massspring grade``: grade a submission folder (or the reference) against test scenes."""
 from __future__ import annotations
 
+import argparse
 import os
 import sys
 from pathlib import Path
 
 from massspring.reference import package
+from massspring.reference.contract import BY_NAME, COMPONENTS
 
 
 def add_parsers(sub) -> None:
@@ -23,6 +25,13 @@ def add_parsers(sub) -> None:
     p.add_argument("--no-free-run", action="store_true", help="skip the informative free-running comparison")
     p.add_argument("--fail-under", type=float, metavar="SCORE",
                    help="exit with status 1 when the total is below SCORE (for a course's CI)")
+    p.add_argument("--part", action="append", metavar="PART", type=part_name,
+                   help="grade only this part: " + ", ".join(f"{c.name} ({c.short})" for c in COMPONENTS)
+                        + "; may be given more than once (no free runs then)")
+    p.add_argument("--jobs", "-j", type=int, metavar="N",
+                   help="processes to grade with (default: one per core; 1 grades in this process, one check after another)")
+    p.add_argument("--no-cache", action="store_true",
+                   help="recompute the reference data of the scenes instead of reading the user's cache folder")
     p.set_defaults(run=run_grade)
 
 
@@ -34,6 +43,7 @@ def run_grade(args) -> int:
     from massspring.grader.worker.submission import load_submission
 
     from massspring.grader.oracle.stored import stored_only
+    from massspring.grader.parallel import available_cores
 
     scenes = args.scenes or str(package.assets())
     if not os.path.isdir(scenes):
@@ -47,10 +57,13 @@ def run_grade(args) -> int:
         if not os.path.isdir(folder):
             raise SceneError(f"{folder}: no such submission folder (expected a folder with the four .py files)")
         submission = load_submission(folder)
-    runs, problems = reference_runs(scenes)
+    parts = parse_parts(args.part)
+    runs, problems = reference_runs(scenes, cache=not args.no_cache)
     if not runs:
         raise SceneError(f"{scenes}: no test scenes (test*.xml) found")
-    report = grade(submission, runs, hidden=args.hidden, free_run=not args.no_free_run)
+    jobs = args.jobs if args.jobs is not None else available_cores()
+    report = grade(submission, runs, hidden=args.hidden, free_run=not (args.no_free_run or args.part),
+                   components=parts, jobs=max(1, jobs))
     report.notes[:0] = problems
     if args.json:
         write_json(report, args.json)
@@ -58,3 +71,17 @@ def run_grade(args) -> int:
     if args.fail_under is not None and report.score < args.fail_under - 1e-9:
         return 1
     return 0
+
+
+def part_name(name: str) -> str:
+    """The component a ``--part`` value names: a class name or a short name, any case."""
+    known = {key.lower(): c.name for c in COMPONENTS for key in (c.name, c.short)}
+    if name.lower() not in known:
+        raise argparse.ArgumentTypeError(f"no part named {name!r}; expected one of "
+                                         + ", ".join(f"{c.name} ({c.short})" for c in COMPONENTS))
+    return known[name.lower()]
+
+
+def parse_parts(names) -> tuple[str, ...]:
+    """The components chosen with ``--part`` (all four without it), in grading order."""
+    return tuple(c for c in BY_NAME if not names or c in names)
