@@ -120,16 +120,17 @@ def plan(submission: Submission, runs: list[ReferenceRun], hidden: bool, compone
 
 
 def execute(task: Task, cls, evaluator, folder) -> tuple[Outcome, dict]:
-    """Run one check, guarded."""
+    """Run one check, guarded: student code running here is limited in CPU time (load-proof)."""
+    cpu = isinstance(evaluator, LocalEvaluator)
     if task.kind == "property":
-        return guarded(lambda: task.check(cls, task.component), task.limit, folder), {}
+        return guarded(lambda: task.check(cls, task.component), task.limit, folder, cpu=cpu), {}
     info: dict = {}
     run, component = task.run, task.component
 
     def check():
         who = f"{component} in {run.name}"
         info.update(compare_steps(run, candidate_steps(run, component, evaluator, who), who, task.secret))
-    outcome = guarded(check, task.limit, folder, quiet=task.secret)
+    outcome = guarded(check, task.limit, folder, quiet=task.secret, cpu=cpu)
     if outcome.passed and info.get("note"):
         outcome.message = info["note"]
     return outcome, info
@@ -256,7 +257,7 @@ def _free_run_value(submission: Submission, run: ReferenceRun, folder) -> float 
     together = REFERENCE.with_(**{c: submission.classes[c] for c in needed})
     value: list[float] = []
     outcome = guarded(lambda: value.append(free_run_divergence(run, together)),
-                      SCENE_LIMIT_BASE + SCENE_LIMIT_PER_STEP * run.graded_steps, folder)
+                      SCENE_LIMIT_BASE + SCENE_LIMIT_PER_STEP * run.graded_steps, folder, cpu=True)
     return value[0] if outcome.passed else None
 
 

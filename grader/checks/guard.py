@@ -1,6 +1,6 @@
 """Running a student's code without letting it take the grader down.
 
-``guarded(fn, limit)`` runs ``fn`` with a wall-clock limit, with the student's printing
+``guarded(fn, limit)`` runs ``fn`` with a wall-clock (or CPU-time) limit, with the student's printing
 captured (and truncated), and turns whatever goes wrong into an :class:`Outcome`: passed,
 failed (a broken contract), not implemented yet, crashed (an exception, with the line of the
 student's file), or timed out. The time limit is a SIGALRM timer, so it needs the main
@@ -75,8 +75,13 @@ def _student_frame(exc: BaseException, folder: Path | None) -> str:
     return where
 
 
+WALL_BACKSTOP = 10.0  # with a CPU-time limit, wall time may reach this many times it (sleeping code)
+
+
 @contextlib.contextmanager
-def _alarm(limit: float | None):
+def _alarm(limit: float | None, cpu: bool = False):
+    """A CheckTimeout after ``limit`` seconds: of wall time, or with ``cpu`` of this process's CPU
+    time (so a busy machine does not time a check out), plus a wall-time backstop."""
     usable = limit and hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
     if not usable:
         yield
@@ -85,17 +90,26 @@ def _alarm(limit: float | None):
     def expire(signum, frame):
         raise CheckTimeout()
 
-    previous = signal.signal(signal.SIGALRM, expire)
-    signal.setitimer(signal.ITIMER_REAL, limit)
+    timers = [(signal.SIGALRM, signal.ITIMER_REAL, limit * (WALL_BACKSTOP if cpu else 1.0))]
+    if cpu:
+        timers.append((signal.SIGPROF, signal.ITIMER_PROF, limit))
+    previous = [signal.signal(sig, expire) for sig, _, _ in timers]
+    for _, timer, seconds in timers:
+        signal.setitimer(timer, seconds)
     try:
         yield
     finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
+        for (sig, timer, _), handler in zip(timers, previous):
+            signal.setitimer(timer, 0)
+            signal.signal(sig, handler)
 
 
-def guarded(fn, limit: float | None = 10.0, folder: Path | None = None, quiet: bool = False) -> Outcome:
+def guarded(fn, limit: float | None = 10.0, folder: Path | None = None, quiet: bool = False,
+            cpu: bool = False) -> Outcome:
     """Run ``fn()`` (which raises CheckFailed on a broken property) and report how it went.
+
+    ``cpu``: ``limit`` counts this process's CPU time (student code running here), not wall
+    time, so the verdict does not depend on what else the machine runs.
 
     ``quiet`` (hidden scenes): what the student's code printed and the text of its exceptions
     are left out, since either could carry the hidden scene's states.
@@ -104,7 +118,7 @@ def guarded(fn, limit: float | None = 10.0, folder: Path | None = None, quiet: b
     started = time.perf_counter()
     stop = False
     try:
-        with _alarm(limit), contextlib.redirect_stdout(out), contextlib.redirect_stderr(out):
+        with _alarm(limit, cpu), contextlib.redirect_stdout(out), contextlib.redirect_stderr(out):
             fn()
         status, message = PASSED, ""
     except SubmissionProcessError as exc:

@@ -1,0 +1,64 @@
+"""Grading on several cores gives the report one process gives, check for check.
+
+The sequential path (jobs=1) is the grader as it was; every corpus submission is graded both
+ways on the small scenes and the results compared field by field (status, message, points,
+printed output, scene figures) and the notes (free runs) likewise.
+"""
+import json
+
+import pytest
+
+from massspring.grader.parallel import run_tasks
+from massspring.grader.runner import grade
+from massspring.grader.worker.submission import load_submission
+from tests.conftest import SUBMISSIONS
+
+
+def comparable(report):
+    return ([(r.component, r.name, r.kind, r.outcome.status, r.outcome.message, r.outcome.output, r.max_score,
+              json.dumps(r.info, sort_keys=True), r.visibility) for r in report.results], report.notes)
+
+
+CORPUS = sorted(p.name for p in SUBMISSIONS.iterdir() if (p / "expected.json").is_file() or p.name == "correct")
+
+
+@pytest.mark.parametrize("name", [n for n in CORPUS if n != "endless_loop"])
+def test_parallel_grading_gives_the_sequential_report(small_runs, name):
+    submission = load_submission(SUBMISSIONS / name)
+    free = name in ("correct", "spring_sign_flipped", "integrator_force_sign")
+    one = grade(submission, small_runs, free_run=free, jobs=1)
+    two = grade(submission, small_runs, free_run=free, jobs=2)
+    assert comparable(two) == comparable(one)
+    if free:
+        assert two.notes
+
+
+def test_after_a_time_out_the_components_later_checks_are_not_run_on_any_core(small_runs):
+    """endless_loop times out once; every later check of that component says so, as in one process."""
+    submission = load_submission(SUBMISSIONS / "endless_loop")
+    component = json.loads((SUBMISSIONS / "endless_loop" / "expected.json").read_text())["component"]
+    short = [r for r in small_runs if r.steps <= 200][:3]
+    one = grade(submission, short, free_run=False, components=(component,), jobs=1)
+    two = grade(submission, short, free_run=False, components=(component,), jobs=2)
+    assert comparable(two) == comparable(one)
+    messages = [r.outcome.message for r in two.results]
+    assert sum("did not finish" in m for m in messages) == 1
+    assert all("not run" in m for m in messages[messages.index(next(m for m in messages if "did not finish" in m)) + 1:])
+
+
+def test_tasks_come_back_in_their_own_order_whatever_order_they_ran_in():
+    tasks = list(range(12))
+    assert run_tasks(lambda t: t * t, tasks, jobs=2, costs=[t % 5 for t in tasks]) == [t * t for t in tasks]
+    assert run_tasks(lambda t: t + 1, tasks, jobs=1) == list(range(1, 13))
+
+
+def test_a_worker_that_dies_leaves_its_task_to_this_process():
+    import os
+
+    parent = os.getpid()
+
+    def fn(t):
+        if t == 3 and os.getpid() != parent:
+            os._exit(1)  # a submission ending its process
+        return t
+    assert run_tasks(fn, list(range(6)), jobs=2) == list(range(6))
