@@ -1,10 +1,5 @@
-"""Shared pytest options: ``--submission DIR`` grades a student folder with the property checks
-(tests/grader/test_submission_checks.py); without it those tests check our own correct solution."""
+"""Shared test paths. (A student folder is graded as pytest tests with the installed plugin:
+``pytest --massspring DIR``, grader/pytest_plugin.py.)"""
 from pathlib import Path
 
 SUBMISSIONS = Path(__file__).resolve().parent / "submissions"
-
-
-def pytest_addoption(parser):
-    parser.addoption("--submission", metavar="DIR", default=None,
-                     help="a student submission folder to run the property checks against")

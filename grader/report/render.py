@@ -26,6 +26,8 @@ def render_text(report: GradeReport, colour: bool = False, verbose: bool = False
         by_component[r.component].append(r)
     for component in COMPONENT_NAMES:
         results = by_component.get(component, [])
+        if not results:  # not graded this time (massspring grade --part)
+            continue
         got, out_of = report.component_score(component)
         failed = [r for r in results if not r.outcome.passed]
         mark = c("ok", "PASS") if not failed else c("todo", "TODO") if all(

@@ -14,9 +14,14 @@ from massspring.grader.worker.submission import load_submission
 from tests.conftest import SUBMISSIONS
 
 
-def comparable(report):
-    return ([(r.component, r.name, r.kind, r.outcome.status, r.outcome.message, r.outcome.output, r.max_score,
-              json.dumps(r.info, sort_keys=True), r.visibility) for r in report.results], report.notes)
+def comparable(report, output=True):
+    return ([(r.component, r.name, r.kind, r.outcome.status, r.outcome.message, r.outcome.output if output else "",
+              r.max_score, json.dumps(r.info, sort_keys=True), r.visibility) for r in report.results], report.notes)
+
+
+# Keeps state in its module (prints 5 MB once per process): each worker process prints it once,
+# so the captured output lands on another check; statuses, messages and points are the same.
+ONCE_PER_PROCESS = {"prints_megabytes"}
 
 
 CORPUS = sorted(p.name for p in SUBMISSIONS.iterdir() if (p / "expected.json").is_file() or p.name == "correct")
@@ -28,7 +33,10 @@ def test_parallel_grading_gives_the_sequential_report(small_runs, name):
     free = name in ("correct", "spring_sign_flipped", "integrator_force_sign")
     one = grade(submission, small_runs, free_run=free, jobs=1)
     two = grade(submission, small_runs, free_run=free, jobs=2)
-    assert comparable(two) == comparable(one)
+    output = name not in ONCE_PER_PROCESS
+    assert comparable(two, output) == comparable(one, output)
+    if not output:
+        assert any("more characters not shown" in r.outcome.output for r in two.results)
     if free:
         assert two.notes
 
