@@ -21,6 +21,7 @@ import hashlib
 import json
 import os
 import tempfile
+import zipfile
 from importlib import metadata, resources
 from pathlib import Path
 
@@ -82,7 +83,7 @@ def load_run(scene_path, name: str, spec: SceneSpec, path=None) -> ReferenceRun:
             meta = json.loads(str(data["meta"]))
             x, v = data["x"], data["v"]
             grads = {kind: data[f"grad_{kind}"] for kind in meta["kinds"]}
-    except (OSError, ValueError, KeyError, EOFError, TypeError) as exc:
+    except (OSError, ValueError, KeyError, EOFError, TypeError, zipfile.BadZipFile) as exc:
         raise SceneError(f"{path}: unreadable stored reference data ({exc})") from None
     if meta.get("format") != FORMAT or meta.get("scene_sha256") != file_sha256(scene_path):
         raise SceneError(f"{path}: the stored reference data was made from another version of "

@@ -19,8 +19,9 @@ def comparable(report, output=True):
               r.max_score, json.dumps(r.info, sort_keys=True), r.visibility) for r in report.results], report.notes)
 
 
-# Keeps state in its module (prints 5 MB once per process): each worker process prints it once,
-# so the captured output lands on another check; statuses, messages and points are the same.
+# Keeps state in its module (prints 5 MB once per process): forked workers print it once each, or
+# not at all when the parent already did, so the captured output lands on other checks than in
+# one process; statuses, messages and points are the same.
 ONCE_PER_PROCESS = {"prints_megabytes"}
 
 
@@ -35,8 +36,6 @@ def test_parallel_grading_gives_the_sequential_report(small_runs, name):
     two = grade(submission, small_runs, free_run=free, jobs=2)
     output = name not in ONCE_PER_PROCESS
     assert comparable(two, output) == comparable(one, output)
-    if not output:
-        assert any("more characters not shown" in r.outcome.output for r in two.results)
     if free:
         assert two.notes
 
