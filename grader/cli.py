@@ -1,11 +1,13 @@
 """``massspring grade``: grade a submission folder or zip (or the reference) against test scenes."""
 from __future__ import annotations
 
+import argparse
 import os
 import sys
 from pathlib import Path
 
 from massspring.reference import package
+from massspring.reference.contract import BY_NAME, COMPONENTS
 
 
 def add_parsers(sub) -> None:
@@ -37,6 +39,13 @@ def add_parsers(sub) -> None:
                                                         "say what changed since the last run; Ctrl-C stops")
     p.add_argument("--fail-under", type=float, metavar="SCORE",
                    help="exit with status 1 when the total is below SCORE (for a course's CI)")
+    p.add_argument("--part", action="append", metavar="PART", type=part_name,
+                   help="grade only this part: " + ", ".join(f"{c.name} ({c.short})" for c in COMPONENTS)
+                        + "; may be given more than once (no free runs then)")
+    p.add_argument("--jobs", "-j", type=int, metavar="N",
+                   help="processes to grade with (default: one per core; 1 grades in this process, one check after another)")
+    p.add_argument("--no-cache", action="store_true",
+                   help="recompute the reference data of the scenes instead of reading the user's cache folder")
     p.set_defaults(run=run_grade)
     from massspring.grader.student.pack import add_parser as add_pack_parser
     add_pack_parser(sub)
@@ -101,7 +110,7 @@ def grade_runs(args):
     for scenes in folders:
         if not os.path.isdir(scenes):
             raise SceneError(f"{scenes}: no such folder of scenes")
-    runs, problems = reference_runs(folders)
+    runs, problems = reference_runs(folders, cache=not args.no_cache)
     for problem in problems:  # loudly: a scene the instructor meant to grade is not graded
         print(f"warning: {problem}", file=sys.stderr)
     if not runs:
@@ -119,8 +128,12 @@ def grade_once(args, folder, runs, limit, shown_as=None):
     if args.sandbox:
         report = _grade_sandboxed(folder, runs, folders, args.hidden)
     else:
+        from massspring.grader.parallel import available_cores
+
         submission = reference_submission() if folder is None else load_submission(folder)
-        report = grade(submission, runs, hidden=args.hidden, free_run=not args.no_free_run, limit=limit)
+        jobs = args.jobs if args.jobs is not None else available_cores()
+        report = grade(submission, runs, hidden=args.hidden, free_run=not (args.no_free_run or args.part),
+                       components=parse_parts(args.part), limit=limit, jobs=max(1, jobs))
     report.notes[:0] = problems
     if shown_as:
         report.submission = shown_as
@@ -159,3 +172,17 @@ def _grade_sandboxed(folder, runs, scene_folders, hidden: bool):
         return report
     finally:
         framework.close()
+
+
+def part_name(name: str) -> str:
+    """The component a ``--part`` value names: a class name or a short name, any case."""
+    known = {key.lower(): c.name for c in COMPONENTS for key in (c.name, c.short)}
+    if name.lower() not in known:
+        raise argparse.ArgumentTypeError(f"no part named {name!r}; expected one of "
+                                         + ", ".join(f"{c.name} ({c.short})" for c in COMPONENTS))
+    return known[name.lower()]
+
+
+def parse_parts(names) -> tuple[str, ...]:
+    """The components chosen with ``--part`` (all four without it), in grading order."""
+    return tuple(c for c in BY_NAME if not names or c in names)
