@@ -125,7 +125,7 @@ def per_call(fn, calls: int, repeats: int = 5) -> float:
 
 def cli(*args: str) -> list[str]:
     """The ``massspring`` command through this interpreter (no console script needed)."""
-    return [sys.executable, "-m", "reference.cli", *map(str, args)]
+    return [sys.executable, "-m", "massspring.reference.cli", *map(str, args)]
 
 
 class ChildRun:

@@ -84,7 +84,7 @@ def main(argv=None) -> int:
         print(f"batch throughput: {args.submissions} submissions ({', '.join(f'{n} {k}' for k, n in kinds.items())}), "
               f"--jobs {args.jobs}, scenes {args.scenes}")
         started = time.monotonic()
-        done = subprocess.run([sys.executable, "-m", "reference.cli", "batch", str(klass), "-o", str(out),
+        done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(out),
                                "--scenes", args.scenes, "--jobs", str(args.jobs), "--no-progress"],
                               cwd=REPO, capture_output=True, text=True)
         seconds = time.monotonic() - started

@@ -97,8 +97,8 @@ def main() -> None:
             print(f"      runs: {', '.join(f'{w:.3f}' for w in all_runs)} s (fastest {min(all_runs):.3f} s)")
         # where a process's time goes: interpreter, imports, parsing, stepping
         start_up, _ = c.median_process([sys.executable, "-c", "pass"], runs=5)
-        imports, _ = c.median_process([sys.executable, "-c", "import reference.cli, reference.simulation, "
-                                       "reference.trajectory, reference.progress, reference.summary"], runs=5)
+        imports, _ = c.median_process([sys.executable, "-c", "import massspring.reference.cli, massspring.reference.simulation, "
+                                       "massspring.reference.trajectory, massspring.reference.progress, massspring.reference.summary"], runs=5)
         parts = start_up + (imports - start_up) + parse + build
         print("      where the 1000-step process goes (medians; parse and stepping from (a) and (c)):")
         print(f"        interpreter start {start_up:.3f} s + imports {imports - start_up:.3f} s + parse {parse:.3f} s"

@@ -60,7 +60,7 @@ def build_class(folder: Path, count: int) -> None:
 def batch(klass: Path, out: Path, scenes: Path, expected: int, *extra: str) -> float:
     """Wall seconds of one ``massspring batch`` (fails loudly if it did not grade everything)."""
     started = time.perf_counter()
-    done = subprocess.run([sys.executable, "-m", "reference.cli", "batch", str(klass), "-o", str(out),
+    done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(out),
                            "--scenes", str(scenes), "--no-progress", "--timeout", "120", *extra],
                           cwd=REPO, capture_output=True, text=True)
     seconds = time.perf_counter() - started

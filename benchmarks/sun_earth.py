@@ -70,12 +70,12 @@ def main() -> None:
     floor, _ = c.median_process([sys.executable, "-c", "pass"], runs=5)
     floor_s, _ = c.median_process([sys.executable, "-S", "-c", "pass"], runs=5)
     numpy_only, _ = c.median_process([sys.executable, "-c", "import numpy"], runs=5)
-    imports, _ = c.median_process([sys.executable, "-c", "import reference.cli, reference.simulation, "
-                                   "reference.trajectory, reference.progress, reference.summary"], runs=5)
+    imports, _ = c.median_process([sys.executable, "-c", "import massspring.reference.cli, massspring.reference.simulation, "
+                                   "massspring.reference.trajectory, massspring.reference.progress, massspring.reference.summary"], runs=5)
     c.result("floor: `python -c pass`", c.fmt_s(floor), "(context)", None)
     c.result("floor: `python -S -c pass` (no site)", c.fmt_s(floor_s), "(context)", None)
     c.result("`python -c 'import numpy'`", c.fmt_s(numpy_only), "(context)", None)
-    c.result("`python -c 'import reference.cli, ...'`", c.fmt_s(imports), "(context)", None)
+    c.result("`python -c 'import massspring.reference.cli, ...'`", c.fmt_s(imports), "(context)", None)
     other.stop()
     print(other.note())
     print()
