@@ -94,6 +94,10 @@ def reference_runs(folder, names_root=None, hidden=False) -> tuple[list[Referenc
             except SceneError as exc:
                 problems.append(f"scene skipped: {exc}")
                 continue
+            if run.graded_steps == 0:  # a check of no step would pass anything
+                problems.append(f"scene skipped: {path}: the reference is not finite (or leaves the gradable "
+                                "range) after its first step, so no step can be graded")
+                continue
             names.add(run.name)
             run.hidden = bool(hidden(path) if callable(hidden) else hidden)
             runs.append(run)

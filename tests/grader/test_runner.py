@@ -23,7 +23,9 @@ REPO = SUBMISSIONS.parents[1]
 @pytest.fixture(scope="session")
 def all_runs():
     runs, problems = reference_runs(REPO / "assets")  # every .xml, the demos and hard cases too
-    assert len(problems) == 1 and "long_run.xml" in problems[0] and "more than the cap of 200000" in problems[0]
+    assert len(problems) == 2, problems  # a demo too long to grade, and a scene with no step to grade
+    assert any("long_run.xml" in p and "more than the cap of 200000" in p for p in problems)
+    assert any("coincident_particles.xml" in p and "no step can be graded" in p for p in problems)
     return runs
 
 
