@@ -20,7 +20,7 @@ def add_parsers(sub) -> None:
                    help="folder of scenes: every .xml in it is graded; give it several times to add folders "
                         "(public plus hidden; default: assets/)")
     p.add_argument("--cpu-limit", type=float, default=None, metavar="S",
-                   help="CPU seconds the student's code may use per property check (default 10; scene checks "
+                   help="CPU seconds the student's code may use per property check (default 5; scene checks "
                         "get it scaled by their steps); machine load does not count")
     p.add_argument("--wall-limit", type=float, default=None, metavar="S",
                    help="wall-clock backstop per property check against sleeping or blocking code (default 300)")

@@ -33,16 +33,17 @@ from massspring.grader.worker.submission import Submission, load_submission
 PROPERTY_CHECKS = {**FORCE_CHECKS, **INTEGRATOR_CHECKS}
 # CPU seconds of the student's work per check (a correct property check takes about 0.1 s), and a
 # wall-clock backstop only against sleeping or blocking code: a busy machine changes no grade
-PROPERTY_LIMIT = TimeLimit(cpu=10.0, wall=300.0)
-SCENE_LIMIT_PER_STEP = 0.01  # a scene check's limit, in property-check limits: (BASE + PER_STEP * steps) / 10
+DEFAULT_CHECK_CPU = 5.0  # 50 times what a correct property check takes; an endless loop costs STRIKES times this
+PROPERTY_LIMIT = TimeLimit(cpu=DEFAULT_CHECK_CPU, wall=300.0)
+SCENE_LIMIT_PER_STEP = 0.01  # a scene check's CPU seconds with the default limits: BASE + PER_STEP * steps
 SCENE_LIMIT_BASE = 20.0
 STRIKES = 2  # time-outs in one component before its remaining checks are not run (an endless loop)
 
 
 def scene_limit(run, limit: TimeLimit) -> TimeLimit:
     """A scene check's limit: ``limit`` (a property check's) scaled with the scene's graded steps;
-    with the defaults 20 + 0.01 per step CPU seconds and 30 times that of wall-clock time."""
-    factor = (SCENE_LIMIT_BASE + SCENE_LIMIT_PER_STEP * run.graded_steps) / 10.0
+    with the defaults 20 + 0.01 per step CPU seconds and 60 times that of wall-clock time."""
+    factor = (SCENE_LIMIT_BASE + SCENE_LIMIT_PER_STEP * run.graded_steps) / DEFAULT_CHECK_CPU
     return TimeLimit(limit.cpu * factor, limit.wall * factor)
 
 

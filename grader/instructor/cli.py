@@ -38,7 +38,7 @@ def add_parsers(sub) -> None:
                    help="wall-clock backstop per submission against sleeping or blocking code (default: "
                         "4 x --timeout, at least --timeout + 600); a row it ends is graded again by the next run")
     p.add_argument("--cpu-limit", type=float, default=None, metavar="S",
-                   help="CPU seconds per property check (default 10; scene checks get it scaled by their steps)")
+                   help="CPU seconds per property check (default 5; scene checks get it scaled by their steps)")
     p.add_argument("--wall-limit", type=float, default=None, metavar="S",
                    help="wall-clock backstop per property check (default 300)")
     p.add_argument("--memory", type=int, default=1024, metavar="MB",

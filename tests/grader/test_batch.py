@@ -24,7 +24,7 @@ ADVERSARIAL = corpus()
 NORMAL = ("correct", "spring_sign_flipped")
 
 
-def run_batch(*args, timeout=300, check=True):
+def run_batch(*args, timeout=900, check=True):  # a hang guard only: the machine may be busy
     cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", *map(str, args), "--no-progress"]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=REPO)
     if check:
