@@ -119,8 +119,8 @@ def _outcome_incidents(report) -> list[tuple[str, str]]:
     found = []
     for r in report.results:
         if r.outcome.status == TIMED_OUT and not r.outcome.message.startswith("not run"):
-            which = (f"ran past its {WALL_CLOCK_MARK} (the next run grades it again)" if r.outcome.timeout == WALL
-                     else "used up its CPU time limit")
+            which = (f"did not finish within its {WALL_CLOCK_MARK} (the next run grades it again)"
+                     if r.outcome.timeout == WALL else "did not finish within its CPU time limit")
             found.append(("timeout", f"{r.component}: {r.name} {which}"))
     return found
 

@@ -236,6 +236,6 @@ def test_a_row_ended_by_the_wall_clock_backstop_is_graded_again(tmp_path):
     def row(status, reason):
         return {entry.id: gradebook.make_row(entry.id, {}, status, reason, 1.0)}
     assert _finished(entry, row(gradebook.GRADED, ""), out, "G")
-    assert _finished(entry, row(gradebook.TIMEOUT, "SpringForce: check_hookes_law used up its CPU time limit"), out, "G")
+    assert _finished(entry, row(gradebook.TIMEOUT, "SpringForce: check_hookes_law did not finish within its CPU time limit"), out, "G")
     assert not _finished(entry, row(gradebook.TIMEOUT, f"the submission ran past the {WALL_CLOCK_MARK} of 1200 s"),
                          out, "G")
