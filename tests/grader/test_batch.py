@@ -35,7 +35,7 @@ def outputs(outdir: Path, sid: str) -> Path:
     return outdir / "students" / sid
 
 
-def run_batch(*args, timeout=1800, check=True):
+def run_batch(*args, timeout=1800, check=True):  # a hang guard only: the machine may be busy
     cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", *map(str, args), "--no-progress"]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=REPO)
     if check:
@@ -280,5 +280,5 @@ def test_a_row_ended_by_the_wall_clock_backstop_is_graded_again(tmp_path):
     def why(status, reason):
         return regrade.why(entry, gradebook.make_row(entry.id, {}, status, reason, 1.0), out, plan, {})
     assert why(GRADED, "") is None
-    assert why(TIMEOUT, "SpringForce: check_hookes_law used up its CPU time limit") is None
+    assert why(TIMEOUT, "SpringForce: check_hookes_law did not finish within its CPU time limit") is None
     assert "wall-clock" in why(TIMEOUT, f"the submission ran past the {WALL_CLOCK_MARK} of 1200 s")
