@@ -20,7 +20,7 @@ def add_parsers(sub) -> None:
     p.add_argument("--reference", action="store_true", help="grade the reference implementation itself")
     p.add_argument("--scenes", metavar="DIR", action="append",
                    help="folder of scenes: every .xml in it is graded; give it several times to add folders "
-                        "(public plus hidden; default: assets/)")
+                        "(public plus hidden; default: the 48 public scenes of the course's eight test families)")
     p.add_argument("--cpu-limit", type=float, default=None, metavar="S",
                    help="CPU seconds the student's code may use per property check (default 5; scene checks "
                         "get it scaled by their steps); machine load does not count")
@@ -106,11 +106,13 @@ def grade_runs(args):
 
     from massspring.grader.runner import reference_runs
 
-    folders = args.scenes or [str(package.assets())]
+    folders = args.scenes or [str(p) for p in package.course_scenes()]
     for scenes in folders:
         if not os.path.isdir(scenes):
             raise SceneError(f"{scenes}: no such folder of scenes")
-    runs, problems = reference_runs(folders, cache=not args.no_cache)
+    # the default folders are named as parts of assets/ (SpringTests/test00symplectic.xml)
+    names_root = None if args.scenes else str(package.assets())
+    runs, problems = reference_runs(folders, names_root=names_root, cache=not args.no_cache)
     for problem in problems:  # loudly: a scene the instructor meant to grade is not graded
         print(f"warning: {problem}", file=sys.stderr)
     if not runs:

@@ -26,6 +26,15 @@ def assets() -> Path:
     return root() / "assets"
 
 
+COURSE_FAMILIES = ("InertiaTests", "SimpleGravityTests", "SpringTests", "SpringDampingTests", "LinearDragTests",
+                   "GravityTests", "AccuracyTests", "SystemTests")  # the course's eight test families
+
+
+def course_scenes() -> list[Path]:
+    """The folders of the 48 public test scenes (what ``massspring grade`` grades by default)."""
+    return [assets() / family for family in COURSE_FAMILIES]
+
+
 def student_template() -> Path:
     """The four stub files a student starts from."""
     return root() / "student_template"
