@@ -14,6 +14,8 @@ from massspring.reference.scene_file import SceneError
 
 from massspring.reference import package
 
+NO_OS_SANDBOX_ENV = "MASSSPRING_NO_OS_SANDBOX"  # =1: as --no-os-sandbox (a test machine without bubblewrap)
+
 
 def add_parsers(sub) -> None:
     p = sub.add_parser(
@@ -149,7 +151,7 @@ def run_batch(args) -> int:
                            progress=False if args.no_progress else None,
                            public_scenes=public if public.is_dir() else None, cluster=args.cluster,
                            roster=Path(args.roster).resolve() if args.roster else None,
-                           os_sandbox=not args.no_os_sandbox)
+                           os_sandbox=not (args.no_os_sandbox or os.environ.get(NO_OS_SANDBOX_ENV) == "1"))
     try:
         return batch(options)
     except ValueError as exc:

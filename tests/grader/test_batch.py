@@ -198,7 +198,7 @@ def test_hidden_scene_feedback_shows_no_reference_state(batch):
     feedback = (outputs(batch["out"], "spring_sign_flipped") / "feedback.md").read_text()
     hidden_lines = [line for line in feedback.splitlines() if "Hidden/" in line]
     assert not any("expected (" in line for line in hidden_lines)
-    page = (batch["out"] / "spring_sign_flipped" / "feedback.html").read_text()
+    page = (outputs(batch["out"], "spring_sign_flipped") / "feedback.html").read_text()
     sections = {s.split("</h3>")[0]: s for s in page.split("<div class='scene'><h3>")[1:]}
     hidden_html = [s for name, s in sections.items() if "Hidden/" in name]
     assert hidden_html and all("only its residuals" in s and "expected after it" not in s

@@ -4,7 +4,7 @@ import csv
 
 from massspring.grader.instructor.batch import EXIT_GRADER_ERROR, BatchOptions, run_batch
 from massspring.grader.instructor.gradebook import make_row
-from massspring.grader.sandbox import launch
+from massspring.grader.sandbox import bwrap, launch
 from massspring.grader.status import ERROR, GRADED
 from tests.adversarial.build import add_corpus
 from tests.grader.conftest import copy_scenes
@@ -26,7 +26,7 @@ def test_a_worker_that_cannot_start_is_an_error_row_and_is_regraded(tmp_path, mo
     add_corpus("correct", klass)
     scenes = copy_scenes(tmp_path / "scenes", ["SpringTests/test00symplectic.xml"])
     options = BatchOptions(submissions=klass, outdir=tmp_path / "out", scenes=scenes, jobs=1, timeout=120,
-                           memory_mb=1024, progress=False)
+                           memory_mb=1024, progress=False, os_sandbox=bwrap.available() is not None)
     # the grader's own worker dies before any student code runs (as when it cannot import numpy)
     monkeypatch.setattr(launch, "BOOT", "import sys\nsys.stderr.write('grader worker broken\\n')\nsys.exit(3)\n")
     assert run_batch(options) == EXIT_GRADER_ERROR
