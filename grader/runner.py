@@ -364,8 +364,12 @@ def _free_run_value(submission: Submission, run: ReferenceRun, folder, limit: Ti
     outcome = guarded(lambda: value.append(free_run_divergence(run, together)), scene_limit(run, limit), folder)
     if not outcome.passed:
         return None
+    try:
+        envelope = round_off_envelope(run)
+    except Exception:  # no reference solution here (a handout): nothing to bound round-off with, no note
+        return None
     size = float(np.abs(run.x).max(initial=0.0)) or 1.0
-    return value[0], max(ROUND_OFF_MARGIN * round_off_envelope(run), ROUND_OFF_FLOOR * size)
+    return value[0], max(ROUND_OFF_MARGIN * envelope, ROUND_OFF_FLOOR * size)
 
 
 def _free_run_notes(values: list) -> list[str]:

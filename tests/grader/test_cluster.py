@@ -48,7 +48,8 @@ def test_the_cluster_gradebook_equals_the_local_one(graded):
 
 
 def untimed(text: str) -> str:
-    return re.sub(r'"execution_time": [0-9.e+-]+', "", re.sub(r"\(\d+(\.\d+)? s\)", "", text))
+    text = re.sub(r'"(execution_time|started|finished)": [0-9.e+-]+', "", text)  # when it ran, not what
+    return re.sub(r"\(\d+(\.\d+)? s\)", "", text)
 
 
 def test_the_outputs_are_written_here_as_in_local_mode(graded):
