@@ -14,9 +14,14 @@ from massspring.grader.worker.submission import load_submission
 from tests.conftest import SUBMISSIONS
 
 
+def _plain(value):
+    """numpy values in a check's info (a failing scene's step trace), exactly, for comparing."""
+    return value.tolist() if hasattr(value, "tolist") else repr(value)
+
+
 def comparable(report, output=True):
     return ([(r.component, r.name, r.kind, r.outcome.status, r.outcome.message, r.outcome.output if output else "",
-              r.max_score, json.dumps(r.info, sort_keys=True), r.visibility) for r in report.results], report.notes)
+              r.max_score, json.dumps(r.info, sort_keys=True, default=_plain), r.visibility) for r in report.results], report.notes)
 
 
 # Keeps state in its module (prints 5 MB once per process): forked workers print it once each, or
