@@ -65,7 +65,7 @@ def test_a_broken_spring_fails_in_spring_force_only_with_the_graders_message(emp
     assert "SpringForce::check_hookes_law" in failed and "SpringForce::SpringTests/test00explicit" in failed
     assert counts == {"failed": len(failed), "passed": expected_total(small_runs) - len(failed)}
     assert "although the spring is" in out  # the grader's message, with the shrunk example
-    assert "x_i = (0, 0), x_j = (2, 0)" in out
+    assert "x_i = (0, 0), x_j = (3, 0)" in out
     assert "Traceback" not in out and "spring_force.py:" not in out and "raise " not in out
 
 
