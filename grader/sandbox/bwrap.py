@@ -80,8 +80,14 @@ def numpy_dirs() -> list[str]:
 
 
 def python_executable() -> str:
-    """The real interpreter (a venv's python is a link to it; -I -S makes the venv irrelevant)."""
-    return os.path.realpath(sys.executable)
+    """The real interpreter, inside the mounted prefix: a venv's python is a link to it, or (a venv
+    made with --copies) a copy outside the sandbox's view; -I -S makes the venv irrelevant."""
+    real = os.path.realpath(sys.executable)
+    base = os.path.realpath(sys.base_exec_prefix)
+    if real.startswith(base + os.sep):
+        return real
+    beside = os.path.join(base, "bin", "python%d.%d" % sys.version_info[:2])
+    return beside if os.path.isfile(beside) else real
 
 
 class _Args(list):
