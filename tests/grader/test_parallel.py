@@ -9,7 +9,8 @@ import json
 import pytest
 
 from massspring.grader.parallel import run_tasks
-from massspring.grader.runner import grade
+from massspring.grader.runner import STRIKES, grade
+from massspring.grader.status import TIMED_OUT
 from massspring.grader.worker.submission import load_submission
 from tests.conftest import SUBMISSIONS
 
@@ -46,7 +47,7 @@ def test_parallel_grading_gives_the_sequential_report(small_runs, name):
 
 
 def test_after_a_time_out_the_components_later_checks_are_not_run_on_any_core(small_runs):
-    """endless_loop times out once; every later check of that component says so, as in one process."""
+    """endless_loop times out STRIKES times; every later check of that component says so, as in one process."""
     submission = load_submission(SUBMISSIONS / "endless_loop")
     component = json.loads((SUBMISSIONS / "endless_loop" / "expected.json").read_text())["component"]
     short = [r for r in small_runs if r.steps <= 200][:3]
@@ -54,8 +55,9 @@ def test_after_a_time_out_the_components_later_checks_are_not_run_on_any_core(sm
     two = grade(submission, short, free_run=False, components=(component,), jobs=2)
     assert comparable(two) == comparable(one)
     messages = [r.outcome.message for r in two.results]
-    assert sum("did not finish" in m for m in messages) == 1
-    assert all("not run" in m for m in messages[messages.index(next(m for m in messages if "did not finish" in m)) + 1:])
+    timed = [i for i, r in enumerate(two.results) if r.outcome.status == TIMED_OUT and "not run" not in r.outcome.message]
+    assert len(timed) == STRIKES
+    assert messages[timed[-1] + 1:] and all("not run" in m for m in messages[timed[-1] + 1:])
 
 
 def test_tasks_come_back_in_their_own_order_whatever_order_they_ran_in():

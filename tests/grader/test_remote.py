@@ -78,7 +78,7 @@ def test_the_time_budget_stops_everything(framework, small_runs):
     assert all("not run" in r.outcome.message or r.outcome.status == TIMED_OUT for r in report.results)
 
 
-@pytest.mark.parametrize("name,kind,words", [("reads_other", "integrity", "tried to read"),
+@pytest.mark.parametrize("name,kind,words", [("reads_other", "integrity", "tried to list"),
                                              ("writes_outside", "integrity", "outside its own folder"),
                                              ("fork_loop", "integrity", "start a process"),
                                              ("unhooks_gc", "integrity", "gc.get_objects")])
