@@ -3,7 +3,9 @@
 The venv gets this interpreter's dependencies (numpy, lxml, ...) through a path file naming the
 running environment's site-packages (not system_site_packages, which would give the base
 interpreter's, not this venv's). A plain path line runs no .pth of that folder, so an editable
-massspring there is not seen; the project installed into the venv comes first on sys.path.
+massspring there is not seen; the project installed into the venv comes first on sys.path. A
+massspring installed normally there (as CI's `pip install .` does) is seen by pip, so the install
+ignores what is installed: otherwise pip says "already satisfied" and installs nothing.
 """
 import importlib.util
 import subprocess
@@ -24,7 +26,7 @@ def fresh_venv(where: Path, project: Path) -> Path:
     # build with this environment's setuptools where it has one (no download), else pip's isolated build
     local = all(importlib.util.find_spec(m) for m in ("setuptools", "wheel"))
     isolation = ["--no-build-isolation"] if local else []
-    done = subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install", "--no-deps", "-q",
+    done = subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install", "--no-deps", "--ignore-installed", "-q",
                            *isolation, str(project)], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
     return python

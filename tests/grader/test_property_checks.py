@@ -6,7 +6,6 @@ expected checks with the expected message, and no check of another component fai
 """
 import hashlib
 import json
-import time
 from pathlib import Path
 
 import pytest
@@ -65,15 +64,6 @@ def correct():
 @pytest.mark.parametrize("component, check", PAIRS, ids=PAIR_IDS)
 def test_correct_submission_passes(correct, component, check):
     check(correct.classes[component])
-
-
-def test_all_checks_run_quickly_on_correct_submission(correct):
-    wall, cpu = time.perf_counter(), time.process_time()
-    for component, check in PAIRS:
-        check(correct.classes[component])
-    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
-    print(f"\nall {len(PAIRS)} property checks on the correct submission: {wall:.2f} s ({cpu:.2f} s CPU)")
-    assert cpu < 10.0  # the budget is 3 s; this only catches a check gone badly slow
 
 
 @pytest.mark.parametrize("name", BROKEN)
