@@ -19,35 +19,25 @@ their feedback never shows a reference state.
 """
 from __future__ import annotations
 
-import hashlib
 import multiprocessing
 import multiprocessing.connection
 import os
 import signal
 import statistics
 import sys
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from massspring.reference.contract import COMPONENT_NAMES
 
-from massspring.grader.instructor import archive
+from massspring.grader.instructor import archive, one_submission
 from massspring.grader.instructor import class_report, gradebook, regrade, roster as rosters
-from massspring.grader.checks.guard import WALL, WALL_CLOCK_MARK, SubmissionProcessError, TimeLimit
-from massspring.grader.status import ERROR, MISSING, NOT_GRADABLE, STATUSES, TIMED_OUT, TIMEOUT, internal_reason
-from massspring.grader.report.html import html_page, not_gradable_html, prepare_plotting
-from massspring.grader.report.render import not_gradable_gradescope, not_gradable_markdown, render_markdown, to_gradescope, \
-    write_json_data, write_text
-from massspring.reference import package
+from massspring.grader.checks.guard import WALL_CLOCK_MARK, TimeLimit
+from massspring.grader.status import ERROR, MISSING, NOT_GRADABLE, STATUSES, TIMEOUT, internal_reason
+from massspring.grader.report.html import prepare_plotting
 from massspring.grader.sandbox import bwrap
-from massspring.grader.sandbox.integrity import void_tainted
-from massspring.grader.sandbox.launch import Framework, Limits, _set_parent_death_signal, remove_tree
-from massspring.reference.contract import FILES
-from massspring.grader.worker.submission import Submission
+from massspring.grader.sandbox.launch import _set_parent_death_signal, remove_tree
 
-RESULTS, FEEDBACK, FEEDBACK_HTML, GRADEBOOK = gradebook.RESULTS, "feedback.md", "feedback.html", gradebook.NAME
 NO_OS_SANDBOX = ("without the OS sandbox (--no-os-sandbox) the only walls are resource limits, a user id of its "
                  "own when run as root, and Python-level rules inside the submission's own interpreter: the "
                  "solution, the class folder and the network stay on its file system, and code that gets past "
@@ -88,114 +78,7 @@ class _Terminated(BaseException):
     """SIGTERM in a grading process (a BaseException: no check swallows it)."""
 
 
-def public_digests(folder) -> set[str]:
-    from massspring.grader.runner import find_scenes
-    if folder is None or not Path(folder).is_dir():
-        return set()
-    return {hashlib.sha256(Path(p).read_bytes()).hexdigest() for p in find_scenes(folder)}
-
-
-def load_runs(scenes, public_scenes):
-    """Reference runs of ``scenes``; a scene is hidden unless identical to a public one."""
-    from massspring.grader.runner import reference_runs
-    public = public_digests(public_scenes)
-    runs, problems = reference_runs(scenes, hidden=lambda p: hashlib.sha256(Path(p).read_bytes()).hexdigest()
-                                    not in public)
-    return runs, problems
-
 EXIT_GRADER_ERROR = 4  # some rows are status error (the grader failed); the rest is graded
-
-
-# -- one submission ----------------------------------------------------------------------
-@dataclass
-class _Context:
-    runs: list
-    framework: Framework
-    options: BatchOptions
-    private_roots: list
-    work_root: Path
-    main_pid: int = 0
-    grading: dict = field(default_factory=dict)  # regrade.fingerprint of the scenes, weights and grader
-
-
-def _outcome_incidents(report) -> list[tuple[str, str]]:
-    found = []
-    for r in report.results:
-        if r.outcome.status == TIMED_OUT and not r.outcome.message.startswith("not run"):
-            which = (f"did not finish within its {WALL_CLOCK_MARK} (the next run grades it again)"
-                     if r.outcome.timeout == WALL else "did not finish within its CPU time limit")
-            found.append((TIMEOUT, f"{r.component}: {r.name} {which}"))
-    return found
-
-
-def _by_wall_clock_first(incidents) -> list[tuple[str, str]]:
-    """Wall-clock time-outs first, so that the row's reason carries the mark that regrades it."""
-    return sorted(incidents, key=lambda i: WALL_CLOCK_MARK not in i[1])
-
-
-def grade_entry(entry: archive.Entry, slot: int, ctx: _Context) -> dict:
-    """Grade one submission in the sandbox; write its results.json and feedback.md; its row."""
-    row, data, feedback = grade_entry_data(entry, slot, ctx)
-    write_outputs(ctx.options.outdir, entry.id, data, feedback)
-    return row
-
-
-def write_outputs(outdir: Path, sid: str, data: dict, feedback: dict) -> None:
-    """results.json, and each feedback file (feedback.md, feedback.html) from its text."""
-    out = gradebook.student_folder(outdir, sid)
-    out.mkdir(parents=True, exist_ok=True)
-    write_json_data(data, out / RESULTS)
-    for name, text in feedback.items():
-        write_text(text, out / name)
-
-
-def grade_entry_data(entry: archive.Entry, slot: int, ctx: _Context, digest: str | None = None, stage=None):
-    """Grade one submission in the sandbox: (gradebook row, results.json data, {feedback file: text}).
-
-    Writes nothing outside ``ctx.work_root``, so it runs the same on a cluster worker
-    (grader.cluster), where ``digest`` is the one computed from the original entry and ``stage``
-    may stand in for archive.stage."""
-    from massspring.grader.sandbox.remote import RemoteEvaluator, RemoteSubmission
-    from massspring.grader.runner import grade
-
-    started, wall = time.monotonic(), time.time()  # wall: when, for the class report's time-out clusters
-    digest = digest or archive.content_digest(entry)
-    stage_dir = Path(tempfile.mkdtemp(prefix="stage-", dir=ctx.work_root / "stage"))
-    try:
-        try:
-            folder = (stage or archive.stage)(entry, stage_dir / "submission")
-        except archive.NotGradable as exc:
-            reason = str(exc)
-            data = not_gradable_gradescope(reason)
-            data["extra_data"] = {"status": NOT_GRADABLE, "reason": reason, "digest": digest,
-                                  "grading": ctx.grading, "started": wall, "finished": time.time()}
-            return (gradebook.make_row(entry.id, {}, NOT_GRADABLE, reason, time.monotonic() - started),
-                    data, {FEEDBACK: not_gradable_markdown(entry.id, reason),
-                           FEEDBACK_HTML: not_gradable_html(entry.id, reason)})
-        session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
-                                   budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
-                                   parent_dir=ctx.work_root, wall_budget=ctx.options.wall_budget,
-                                   os_sandbox=ctx.options.os_sandbox)
-        try:
-            try:
-                submission = session.start()
-            except SubmissionProcessError as exc:
-                submission = Submission(folder=folder, errors={c: exc.message for c in FILES})
-            report = grade(submission, ctx.runs, free_run=False, evaluator=RemoteEvaluator(session),
-                           limit=ctx.options.check_limit, cpu_clock=session.cpu_clock)
-        finally:
-            session.close()
-        void_tainted(report, session.tainted)  # no points for a part that tried a refused operation
-        report.submission = entry.id
-        status, reason = gradebook.status_of(_by_wall_clock_first(session.incidents + _outcome_incidents(report)))
-        data = to_gradescope(report)
-        data["extra_data"] = {"status": status, "reason": reason, "digest": digest, "grading": ctx.grading,
-                              "started": wall, "finished": time.time()}
-        scores = {c: report.component_score(c)[0] for c in COMPONENT_NAMES}
-        return (gradebook.make_row(entry.id, scores, status, reason, time.monotonic() - started),
-                data, {FEEDBACK: render_markdown(report, status, reason), FEEDBACK_HTML: html_page(report)})
-    finally:
-        remove_tree(stage_dir)
 
 
 def _child(entry, slot, conn, ctx) -> None:
@@ -209,7 +92,7 @@ def _child(entry, slot, conn, ctx) -> None:
         raise _Terminated()
     signal.signal(signal.SIGTERM, terminate)
     try:
-        row = grade_entry(entry, slot, ctx)
+        row = one_submission.grade_entry(entry, slot, ctx)
     except _Terminated:
         os._exit(1)
     except BaseException as exc:  # a grader bug: say so in the row, and grade it again next time
@@ -288,7 +171,7 @@ def run_batch(options: BatchOptions) -> int:
         raise ValueError(f"--only {', '.join(unknown)}: no such submission in {options.submissions}")
     roster = _roster(options, ids)
     options.outdir.mkdir(parents=True, exist_ok=True)
-    book = options.outdir / GRADEBOOK
+    book = options.outdir / gradebook.NAME
     rows = {sid: row for sid, row in gradebook.read(book).items() if sid in ids}
     plan = regrade.plan(entries, rows, options.outdir, options.scene_folders)
     if options.only:
@@ -338,7 +221,7 @@ def _roster(options: BatchOptions, ids: set):
 
 
 def _grade_all(todo: list, rows: dict, options: BatchOptions) -> None:
-    runs, problems = load_runs(options.scene_folders, options.public_scenes)
+    runs, problems = one_submission.load_runs(options.scene_folders, options.public_scenes)
     for problem in problems:
         print(f"warning: {problem}", file=sys.stderr)
     if not runs:
@@ -348,10 +231,10 @@ def _grade_all(todo: list, rows: dict, options: BatchOptions) -> None:
         _collect(schedule(todo, runs, options, regrade.fingerprint(options.scene_folders)), rows, options, len(todo))
         return
     prepare_plotting()  # once here, not in every forked grading process (feedback.html)
-    work_root, framework = make_work_root()
+    work_root, framework = one_submission.make_work_root()
     try:
-        ctx = _Context(runs, framework, options, private_roots(options, work_root), work_root, os.getpid(),
-                       regrade.fingerprint(options.scene_folders))
+        ctx = one_submission.Context(runs, framework, options, one_submission.private_roots(options, work_root),
+                                     work_root, os.getpid(), regrade.fingerprint(options.scene_folders))
         _collect(_schedule(todo, max(1, options.jobs), ctx), rows, options, len(todo))
     finally:
         remove_tree(str(work_root))
@@ -363,47 +246,13 @@ def _collect(results, rows: dict, options: BatchOptions, total: int) -> None:
     try:
         for row in results:
             rows[row["id"]] = row
-            gradebook.write(options.outdir / GRADEBOOK, rows)
+            gradebook.write(options.outdir / gradebook.NAME, rows)
             progress.update(row)
     finally:
         progress.close()
 
 
-def make_work_root() -> tuple[Path, Framework]:
-    """A private folder for staging and sandboxes (with its pid, see _remove_stale_work_roots)."""
-    _remove_stale_work_roots()
-    work_root = Path(tempfile.mkdtemp(prefix="massspring-batch-"))
-    (work_root / "pid").write_text(str(os.getpid()))
-    try:
-        os.chmod(work_root, 0o711)  # sandbox users may pass through to their own folder only
-        for name, mode in (("stage", 0o700), ("sandbox", 0o711)):
-            (work_root / name).mkdir()
-            os.chmod(work_root / name, mode)
-        return work_root, Framework(work_root / "framework")
-    except BaseException:
-        remove_tree(str(work_root))
-        raise
-
-
-def private_roots(options: BatchOptions, work_root: Path) -> list[str]:
-    """Folders no submission may read: the grader, the class, the outputs, the scenes, the work root."""
-    private = [package.root(), options.submissions, options.outdir, *options.scene_folders, work_root]
-    return [str(Path(p).resolve()) for p in private]
-
-
-def _remove_stale_work_roots() -> None:
-    """Remove the private folders of batches that were killed (their process is gone)."""
-    for folder in Path(tempfile.gettempdir()).glob("massspring-batch-*"):
-        try:
-            pid = int((folder / "pid").read_text())
-            os.kill(pid, 0)
-        except ProcessLookupError:
-            remove_tree(str(folder))
-        except (OSError, ValueError):
-            continue
-
-
-def _schedule(todo: list, jobs: int, ctx: _Context):
+def _schedule(todo: list, jobs: int, ctx: one_submission.Context):
     """Run grade_entry for each entry in forked processes, ``jobs`` at a time; yield rows."""
     fork = multiprocessing.get_context("fork")
     pending = list(todo)

@@ -4,7 +4,7 @@ The submitting process does what it does in local mode (finds the submissions, d
 to grade, computes or loads the reference runs, writes every output and the gradebook); only
 the grading of one submission moves. The reference runs are scattered to every worker once;
 each submission is shipped as its bytes (a zip as it is, a folder as its regular files), and
-the worker recreates it in its private work folder and runs ``batch.grade_entry_data``, the
+the worker recreates it in its private work folder and runs ``one_submission.grade_entry_data``, the
 function the local pool runs: the submission in its own sandboxed, resource-limited process,
 the comparing and scoring in the task's (trusted) process. The task returns plain data (the
 row, results.json's data, the feedback files' texts), which the submitting process writes exactly
@@ -31,7 +31,7 @@ from pathlib import Path
 
 
 from massspring.grader.instructor import archive
-from massspring.grader.instructor import batch
+from massspring.grader.instructor import one_submission
 from massspring.grader.instructor import gradebook
 from massspring.grader.sandbox.launch import remove_tree
 from massspring.grader.status import ERROR, internal_reason
@@ -63,7 +63,7 @@ def _worker_root():
     """This worker process's private work folder and sandbox framework, made once."""
     with _lock:
         if "root" not in _state:
-            root, framework = batch.make_work_root()
+            root, framework = one_submission.make_work_root()
             _state.update(root=root, framework=framework)
             atexit.register(_cleanup)
         return _state["root"], _state["framework"]
@@ -91,15 +91,15 @@ def _unpack(payload: dict, folder: Path) -> archive.Entry:
     return archive.Entry(payload["id"], path, payload["kind"])
 
 
-def grade_task(payload: dict, runs: list, options: batch.BatchOptions, grading: str) -> dict:
+def grade_task(payload: dict, runs: list, options, grading: str) -> dict:
     """The dask task: grade one shipped submission like the local pool does; plain data back."""
     with _grading:  # captured output and resource limits are per process, not per thread
         return _grade(payload, runs, options, grading)
 
 
-def _grade(payload: dict, runs: list, options: batch.BatchOptions, grading: str) -> dict:
+def _grade(payload: dict, runs: list, options, grading: str) -> dict:
     root, framework = _worker_root()
-    ctx = batch._Context(runs, framework, options, batch.private_roots(options, root), root, os.getpid(), grading)
+    ctx = one_submission.Context(runs, framework, options, one_submission.private_roots(options, root), root, os.getpid(), grading)
     unpacked = Path(tempfile.mkdtemp(prefix="unpack-", dir=root / "stage"))
     try:
         entry = _unpack(payload, unpacked)
@@ -107,7 +107,7 @@ def _grade(payload: dict, runs: list, options: batch.BatchOptions, grading: str)
         if "error" in payload:  # the submitting side found it not gradable (a folder too large to ship)
             def stage(entry, dest, reason=payload["error"]):
                 raise archive.NotGradable(reason)
-        row, data, feedback = batch.grade_entry_data(entry, 0, ctx, digest=payload["digest"], stage=stage)
+        row, data, feedback = one_submission.grade_entry_data(entry, 0, ctx, digest=payload["digest"], stage=stage)
     finally:
         remove_tree(str(unpacked))
     return {"row": row, "results": data, "feedback": feedback}
@@ -129,7 +129,7 @@ def _pack(entry: archive.Entry) -> dict:
     return payload
 
 
-def schedule(todo: list, runs: list, options: batch.BatchOptions, grading: str):
+def schedule(todo: list, runs: list, options, grading: str):
     """Grade ``todo`` on the cluster at ``options.cluster``; write each one's outputs; yield its row."""
     client = _client(options.cluster)
     try:
@@ -157,7 +157,7 @@ def schedule(todo: list, runs: list, options: batch.BatchOptions, grading: str):
             except Exception as exc:  # retries used up, or its workers kept dying
                 row = gradebook.make_row(entry.id, {}, ERROR, internal_reason(exc), 0.0)
             else:
-                batch.write_outputs(options.outdir, entry.id, result["results"], result["feedback"])
+                one_submission.write_outputs(options.outdir, entry.id, result["results"], result["feedback"])
                 row = result["row"]
             future.release()
             following = next(pending, None)

@@ -119,11 +119,13 @@ def build_autograder(outzip: Path, public: Path, hidden: Path | None, timeout: f
 def grade_gradescope(root: Path) -> dict:
     """Grade ROOT/submission against the scenes in ROOT/source; write ROOT/results/results.json."""
     from massspring.grader.instructor import archive
-    from massspring.grader.instructor.batch import BatchOptions, _Context, grade_entry, load_runs
+    from massspring.grader.instructor.batch import BatchOptions
+    from massspring.grader.instructor.one_submission import Context, grade_entry, load_runs, make_work_root, \
+        public_digests
     from massspring.grader.instructor.gradebook import student_folder
     from massspring.grader.runner import reference_runs
     from massspring.grader.sandbox import bwrap
-    from massspring.grader.sandbox.launch import Framework, remove_tree
+    from massspring.grader.sandbox.launch import remove_tree
 
     source = root / "source" / "massspring"
     config = json.loads((root / "source" / "autograder.json").read_text())
@@ -132,26 +134,20 @@ def grade_gradescope(root: Path) -> dict:
     runs, problems = load_runs(source / "assets", source / "assets")
     hidden_dir = source / "scenes" / "hidden"
     if hidden_dir.is_dir():
-        from massspring.grader.instructor.batch import public_digests
         import hashlib
         public = public_digests(source / "assets")
         more, more_problems = reference_runs(hidden_dir, names_root=source / "scenes", hidden=lambda p: hashlib.sha256(
             Path(p).read_bytes()).hexdigest() not in public)
         runs, problems = runs + more, problems + more_problems
-    work_root = Path(tempfile.mkdtemp(prefix="massspring-autograder-"))
+    work_root, framework = make_work_root()
     try:
-        os.chmod(work_root, 0o711)
-        for name, mode in (("stage", 0o700), ("sandbox", 0o711)):
-            (work_root / name).mkdir()
-            os.chmod(work_root / name, mode)
         outdir = work_root / "stage" / "out"
         options = BatchOptions(submissions=root / "submission", outdir=outdir, scenes=source / "assets",
                                jobs=1, timeout=float(config.get("timeout", 600)),
                                memory_mb=int(config.get("memory_mb", 1024)),
                                os_sandbox=bwrap.available() is not None)
-        framework = Framework(work_root / "framework")
         private = [root / "source", root / "results", root / "submission", work_root]
-        ctx = _Context(runs, framework, options, [str(Path(p).resolve()) for p in private], work_root)
+        ctx = Context(runs, framework, options, [str(Path(p).resolve()) for p in private], work_root)
         entry = archive.Entry("submission", root / "submission", "folder")
         row = grade_entry(entry, 0, ctx)
         data = json.loads((student_folder(outdir, "submission") / "results.json").read_text())
