@@ -36,7 +36,7 @@ from massspring.grader.checks.guard import WALL_CLOCK_MARK, TimeLimit
 from massspring.grader.status import ERROR, MISSING, NOT_GRADABLE, STATUSES, TIMEOUT, internal_reason
 from massspring.grader.report.html import prepare_plotting
 from massspring.grader.sandbox import bwrap
-from massspring.grader.sandbox.launch import _set_parent_death_signal, remove_tree
+from massspring.grader.sandbox.launch import set_parent_death_signal, remove_tree
 
 NO_OS_SANDBOX = ("without the OS sandbox (--no-os-sandbox) the only walls are resource limits, a user id of its "
                  "own when run as root, and Python-level rules inside the submission's own interpreter: the "
@@ -83,7 +83,7 @@ EXIT_GRADER_ERROR = 4  # some rows are status error (the grader failed); the res
 
 def _child(entry, slot, conn, ctx) -> None:
     """Body of a forked grading process."""
-    _set_parent_death_signal()
+    set_parent_death_signal()
     if ctx.main_pid and os.getppid() != ctx.main_pid:  # the batch died before the line above
         os._exit(1)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle

@@ -175,11 +175,11 @@ def _limit_child(limits: Limits, nproc: int):
         resource.setrlimit(resource.RLIMIT_NOFILE, (limits.open_files, limits.open_files))
         if nproc:
             resource.setrlimit(resource.RLIMIT_NPROC, (nproc, nproc))
-        _set_parent_death_signal()
+        set_parent_death_signal()
     return apply
 
 
-def _set_parent_death_signal() -> None:
+def set_parent_death_signal() -> None:
     """Ask Linux to kill this process when its parent dies (a killed batch leaves no workers)."""
     try:
         import ctypes
