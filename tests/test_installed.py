@@ -8,20 +8,21 @@ import csv
 import importlib.util
 import json
 import os
+import re
 import shutil
 import subprocess
-import sys
 import zipfile
 from collections import defaultdict
 from pathlib import Path
 
 import pytest
 
+from massspring.grader.runner import PROPERTY_CHECKS
 from massspring.reference.contract import COMPONENT_NAMES
 from tests.adversarial.build import add_adversarial, add_corpus
 from tests.conftest import SUBMISSIONS
 from tests.grader.conftest import copy_scenes
-from tests.venvs import fresh_venv
+from tests.venvs import build_wheel, fresh_venv
 
 REPO = Path(__file__).resolve().parents[1]
 SCENES = ["SpringTests/test00symplectic.xml", "SpringDampingTests/test00explicit.xml", "GravityTests/test02symplectic.xml",
@@ -36,11 +37,7 @@ def installed(tmp_path_factory):
     root = tmp_path_factory.mktemp("installed")
     source = root / "source"  # build from a copy: nothing of the checkout can leak in through the cwd
     shutil.copytree(REPO, source, ignore=shutil.ignore_patterns(".git", "build", "*.egg-info", "__pycache__", ".venv"))
-    wheels = root / "wheels"
-    done = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(wheels), str(source)],
-                          capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, done.stderr[-2000:]
-    python = fresh_venv(root / "venv", next(wheels.glob("massspring-*.whl")))
+    python = fresh_venv(root / "venv", build_wheel(source, root / "wheels"))
     work = root / "empty"
     work.mkdir()
     scenes = copy_scenes(root / "scenes", SCENES)
@@ -167,3 +164,21 @@ def test_simulate_render_plot_and_bench_run_without_the_checkout(installed, tmp_
     if importlib.util.find_spec("PIL"):
         done = run(installed, "render", scene, "-o", tmp_path / "still.png", "--frame", "0.5")
         assert done.returncode == 0 and (tmp_path / "still.png").stat().st_size > 0, done.stderr[-2000:]
+
+
+def test_the_pytest_plugin_is_found_through_its_entry_point(installed):
+    """No conftest and no checkout: ``pytest --massspring DIR`` in the fresh venv, from the empty folder."""
+    python, _, work, scenes = installed
+
+    def pytest_counts(*args):
+        done = subprocess.run([str(python), "-m", "pytest", "-p", "no:cacheprovider", "-q", *map(str, args)], cwd=work,
+                              capture_output=True, text=True, timeout=600)
+        summary = done.stdout.strip().splitlines()[-1] if done.stdout.strip() else ""
+        return {w: int(n) for n, w in re.findall(r"(\d+) (passed|failed|skipped|deselected|error)", summary)}, done.stdout
+    counts, out = pytest_counts("--massspring", REPO / "student_template", "--massspring-scenes", scenes)
+    assert set(counts) == {"skipped"} and counts["skipped"] > sum(map(len, PROPERTY_CHECKS.values())), out
+    counts, out = pytest_counts("--massspring", SUBMISSIONS / "correct", "--massspring-scenes", scenes, "-k", "drag")
+    assert set(counts) == {"passed", "deselected"} and counts["passed"] > len(PROPERTY_CHECKS["DragDampingForce"]), out
+    counts, out = pytest_counts("--massspring", SUBMISSIONS / "spring_sign_flipped", "--massspring-scenes", scenes,
+                                "-k", "spring")
+    assert counts.get("failed", 0) > 0 and counts.get("passed", 0) > 0 and "Traceback" not in out, out

@@ -23,10 +23,20 @@ def fresh_venv(where: Path, project: Path) -> Path:
                           capture_output=True, text=True, check=True).stdout.strip()
     ours = {sysconfig.get_paths()[k] for k in ("purelib", "platlib")}
     (Path(site) / "_massspring_test_deps.pth").write_text("".join(f"{p}\n" for p in sorted(ours)))
-    # build with this environment's setuptools where it has one (no download), else pip's isolated build
-    local = all(importlib.util.find_spec(m) for m in ("setuptools", "wheel"))
-    isolation = ["--no-build-isolation"] if local else []
-    done = subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install", "--no-deps", "--ignore-installed", "-q",
-                           *isolation, str(project)], capture_output=True, text=True, timeout=300)
+    done = subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install", "--no-deps", "--ignore-installed",
+                           "-q", *_isolation(), str(project)], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
     return python
+
+
+def build_wheel(project: Path, dest: Path) -> Path:
+    """The wheel of ``project`` (a folder), built into ``dest``."""
+    done = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", *_isolation(), "-w", str(dest),
+                           str(project)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    return next(dest.glob("*.whl"))
+
+
+def _isolation() -> list[str]:
+    """Build with this environment's setuptools where it has one (no download), else pip's isolated build."""
+    return ["--no-build-isolation"] if all(importlib.util.find_spec(m) for m in ("setuptools", "wheel")) else []

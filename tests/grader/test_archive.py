@@ -38,7 +38,7 @@ def test_identifiers_are_folder_and_zip_names(tmp_path):
 
 @pytest.mark.parametrize("top", ["", "student/"])
 def test_zips_with_and_without_a_top_folder(tmp_path, top):
-    path = zip_of(tmp_path / "s.zip", {f"{top}{name}": "pass\n" for name in FOUR} | {"__MACOSX/._x": "junk"})
+    zip_of(tmp_path / "s.zip", {f"{top}{name}": "pass\n" for name in FOUR} | {"__MACOSX/._x": "junk"})
     entries, _ = discover(tmp_path)
     assert staged(tmp_path, entries[0]) == FOUR
 

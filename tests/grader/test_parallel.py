@@ -1,8 +1,11 @@
 """Grading on several cores gives the report one process gives, check for check.
 
-The sequential path (jobs=1) is the grader as it was; every corpus submission is graded both
+The sequential path (jobs=1) is the grader as it was; a sample of the corpus is graded both
 ways on the small scenes and the results compared field by field (status, message, points,
-printed output, scene figures) and the notes (free runs) likewise.
+printed output, scene figures) and the notes (free runs) likewise. The sample has a bug in each
+part and each way a submission goes wrong (an exception, a file that does not load, NaN, printing):
+how work is split over cores depends on those, not on which formula is wrong (test_runner grades
+the whole corpus in one process against what each submission's expected.json says).
 """
 import json
 
@@ -31,10 +34,12 @@ def comparable(report, output=True):
 ONCE_PER_PROCESS = {"prints_megabytes"}
 
 
-CORPUS = sorted(p.name for p in SUBMISSIONS.iterdir() if (p / "expected.json").is_file() or p.name == "correct")
+SAMPLE = ("correct", "spring_sign_flipped", "spring_mutates_x", "gravity_energy_positive", "drag_rebinds_grad",
+          "integrator_force_sign", "moves_fixed_particles", "raises_in_method", "syntax_error", "wrong_class_name",
+          "returns_nan", "prints_megabytes")
 
 
-@pytest.mark.parametrize("name", [n for n in CORPUS if n != "endless_loop"])
+@pytest.mark.parametrize("name", SAMPLE)
 def test_parallel_grading_gives_the_sequential_report(small_runs, name):
     submission = load_submission(SUBMISSIONS / name)
     free = name in ("correct", "spring_sign_flipped", "integrator_force_sign")
@@ -51,8 +56,8 @@ def test_after_a_time_out_the_components_later_checks_are_not_run_on_any_core(sm
     submission = load_submission(SUBMISSIONS / "endless_loop")
     component = json.loads((SUBMISSIONS / "endless_loop" / "expected.json").read_text())["component"]
     short = [r for r in small_runs if r.steps <= 200][:3]
-    one = grade(submission, short, free_run=False, components=(component,), jobs=1)
-    two = grade(submission, short, free_run=False, components=(component,), jobs=2)
+    one = grade(submission, short, free_run=False, components=(component,), jobs=1, limit=1.0)  # 1 s per strike
+    two = grade(submission, short, free_run=False, components=(component,), jobs=2, limit=1.0)
     assert comparable(two) == comparable(one)
     messages = [r.outcome.message for r in two.results]
     timed = [i for i, r in enumerate(two.results) if r.outcome.status == TIMED_OUT and "not run" not in r.outcome.message]

@@ -1,6 +1,7 @@
 """The pytest plugin: ``pytest --massspring DIR`` from an empty folder, counted from pytest's own
 summary line, for the template (all skipped), the correct solution (all pass) and a broken
-one (SpringForce failures only, shown without tracebacks).
+one (SpringForce failures only, shown without tracebacks). The plugin from an installed wheel is
+tested in tests/test_installed.py.
 
 Scenes are the small set of tests/grader/conftest.py (--massspring-scenes) so the runs stay
 short; the installed-wheel test runs the bundled scenes of the one part -k selects.
@@ -17,7 +18,6 @@ from massspring.grader.runner import PROPERTY_CHECKS, components_exercised
 from massspring.reference.contract import COMPONENT_NAMES
 from tests.conftest import SUBMISSIONS
 from tests.grader.conftest import REPO
-from tests.venvs import fresh_venv
 
 
 def pytest_run(python, cwd: Path, *args: str, timeout: float = 900) -> tuple[dict, str]:
@@ -89,21 +89,3 @@ def test_a_missing_folder_is_a_usage_error(empty):
     done = subprocess.run([sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "--massspring", "nowhere"],
                           cwd=empty, capture_output=True, text=True, timeout=300)
     assert done.returncode == 4 and "no such submission folder" in done.stderr + done.stdout
-
-
-@pytest.mark.slow
-def test_the_plugin_works_from_an_installed_wheel(tmp_path_factory, empty):
-    """Built wheel, fresh venv, empty folder: the entry point alone finds the plugin."""
-    dist = tmp_path_factory.mktemp("dist")
-    built = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(dist), str(REPO)],
-                           capture_output=True, text=True, timeout=600)
-    assert built.returncode == 0, built.stderr[-2000:]
-    python = fresh_venv(tmp_path_factory.mktemp("venv") / "v", next(dist.glob("massspring-*.whl")))
-    template = empty / "template"
-    shutil.copytree(REPO / "student_template", template)
-    counts, out = pytest_run(python, empty, "--massspring", template, "-q")
-    assert set(counts) == {"skipped"} and counts["skipped"] > 60, out
-    counts, out = pytest_run(python, empty, "--massspring", SUBMISSIONS / "correct", "-q", "-k", "drag")
-    assert set(counts) == {"passed", "deselected"} and counts["passed"] >= len(PROPERTY_CHECKS["DragDampingForce"]), out
-    counts, out = pytest_run(python, empty, "--massspring", SUBMISSIONS / "spring_sign_flipped", "-q", "-k", "spring")
-    assert counts.get("failed", 0) > 0 and counts.get("passed", 0) > 0 and "Traceback" not in out, out

@@ -30,7 +30,7 @@ def remote_grade(folder, framework, runs, components, slot=3, budget=120.0, priv
     try:
         submission = session.start()
         report = grade(submission, runs, free_run=False, components=components, evaluator=RemoteEvaluator(session),
-                       **kwargs)
+                       cpu_clock=session.cpu_clock, **kwargs)  # as batch does: the worker's CPU time counts
     finally:
         session.close()
     return report, session

@@ -72,7 +72,7 @@ def test_particle_attributes_and_defaults():
 def test_numbers_may_carry_surrounding_spaces():
     spec = spec_of(particle(m=" 2", px=" 0.5 ", py=" 0.6", vx="1 ", vy="  -1", fixed=" 1 ", radius=" 0.2"),
                    particle(px=1), '<edge i=" 0 " j="1 " radius=" 0.05"/>',
-                   '<springforce edge=" 0" k=" 10 " l0=" 1" b=" 0.5 "/>', f'<duration time=" 3 "/>',
+                   '<springforce edge=" 0" k=" 10 " l0=" 1" b=" 0.5 "/>', '<duration time=" 3 "/>',
                    '<integrator type="explicit-euler" dt=" 0.01 "/>', '<simplegravity fx=" 0" fy=" -9.81 "/>')
     assert spec.mass[0] == 2 and spec.position[0].tolist() == [0.5, 0.6] and spec.velocity[0].tolist() == [1, -1]
     assert spec.fixed[0] and spec.particle_radius[0] == 0.2
