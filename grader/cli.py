@@ -128,7 +128,7 @@ def grade_once(args, folder, runs, limit, shown_as=None):
 
     runs, problems, folders = runs
     if args.sandbox:
-        report = _grade_sandboxed(folder, runs, folders, args.hidden)
+        report = _grade_sandboxed(folder, runs, folders, args.hidden, parse_parts(args.part), limit)
     else:
         from massspring.grader.parallel import available_cores
 
@@ -148,7 +148,7 @@ def grade_once(args, folder, runs, limit, shown_as=None):
     return report
 
 
-def _grade_sandboxed(folder, runs, scene_folders, hidden: bool):
+def _grade_sandboxed(folder, runs, scene_folders, hidden: bool, components, limit):
     """``--sandbox``: the submission's code in its own bubblewrap sandbox (no free runs there)."""
     from massspring.reference.scene_file import SceneError
 
@@ -166,7 +166,8 @@ def _grade_sandboxed(folder, runs, scene_folders, hidden: bool):
                                    private_roots=[str(package.root()), *(str(Path(s).resolve()) for s in scene_folders)],
                                    os_sandbox=True)
         try:
-            report = grade(session.start(), runs, hidden=hidden, free_run=False, evaluator=RemoteEvaluator(session))
+            report = grade(session.start(), runs, hidden=hidden, free_run=False, components=components, limit=limit,
+                           evaluator=RemoteEvaluator(session), cpu_clock=session.cpu_clock)  # the worker's CPU counts
         finally:
             session.close()
         void_tainted(report, session.tainted)

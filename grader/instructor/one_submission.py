@@ -114,7 +114,7 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: Context, digest: str 
         session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
                                    budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
                                    parent_dir=ctx.work_root, wall_budget=ctx.options.wall_budget,
-                                   os_sandbox=ctx.options.os_sandbox)
+                                   os_sandbox=ctx.options.os_sandbox, cpu_slot=slot)
         try:
             try:
                 submission = session.start()

@@ -203,6 +203,45 @@ class Worker:
         return self.process.poll() is None
 
 
+NO_PIN_ENV = "MASSSPRING_NO_CPU_PIN"  # set: the old way, grader and worker on any core (for benchmarks)
+
+
+def pin_to_one_cpu(slot: int | None = None) -> set[int] | None:
+    """Keep the calling thread, and the workers it starts from now on, on one CPU: the one it
+    runs on, or, given a ``slot``, the slot-th allowed CPU (so a batch's parallel gradings take
+    different ones). The CPUs it had, to give back to ``unpin``; None where affinity cannot be set.
+
+    The grader and its worker take turns (a request, then a reply) thousands of times per
+    submission; with the two on different cores every turn wakes the other core, and the same
+    checks took 1.7 times the CPU and wall time they take on one core (benchmarks/sandbox_start.py).
+    Limits are CPU time, so this changes no grade, only how fast it comes.
+    """
+    if not hasattr(os, "sched_setaffinity") or os.environ.get(NO_PIN_ENV):
+        return None
+    try:
+        allowed = os.sched_getaffinity(0)
+        cpu = sorted(allowed)[slot % len(allowed)] if slot is not None else _current_cpu()
+        os.sched_setaffinity(0, {cpu} if cpu in allowed else {min(allowed)})
+        return allowed
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+def _current_cpu() -> int:
+    """The CPU this thread last ran on (field 39 of /proc/thread-self/stat)."""
+    with open("/proc/thread-self/stat", "rb") as f:
+        stat = f.read()
+    return int(stat[stat.rindex(b")") + 2:].split()[36])
+
+
+def unpin(allowed: set[int] | None) -> None:
+    if allowed:
+        try:
+            os.sched_setaffinity(0, allowed)
+        except OSError:
+            pass
+
+
 def spawn(framework: Framework, work_dir: str, capture_dir: str, limits: Limits, uid: int | None,
           os_sandbox: bool = False) -> Worker:
     """Start a worker in ``work_dir``; its stdout/stderr go to files in ``capture_dir``.

@@ -45,7 +45,8 @@ from massspring.grader.worker.evaluate import OFF_FRAME, RAISED, STATE, Failure
 from massspring.grader.checks.guard import WALL_CLOCK_MARK, StudentBaseException, SubmissionProcessError
 from massspring.grader.worker.protocol import ProtocolError, pack, unpack_from
 from massspring.grader.sandbox import bwrap
-from massspring.grader.sandbox.launch import Framework, Limits, UserLease, is_root, kill, prepare_work_dir, read_capped, remove_tree, spawn
+from massspring.grader.sandbox.launch import Framework, Limits, UserLease, is_root, kill, pin_to_one_cpu, prepare_work_dir, \
+    read_capped, remove_tree, spawn, unpin
 from massspring.grader.worker.submission import CappedText, Submission
 from massspring.reference.contract import BY_NAME, FILES
 
@@ -154,9 +155,10 @@ class RemoteSubmission:
 
     def __init__(self, folder, framework: Framework, limits: Limits | None = None, budget: float = 300.0,
                  slot: int | None = None, private_roots=(), parent_dir=None, wall_budget: float | None = None,
-                 os_sandbox: bool = False):
+                 os_sandbox: bool = False, cpu_slot: int | None = None):
         """``budget``: CPU seconds for all of this submission's workers; ``wall_budget``: the wall-clock
-        backstop (default wall_backstop(budget)); ``os_sandbox``: run each worker in bubblewrap."""
+        backstop (default wall_backstop(budget)); ``os_sandbox``: run each worker in bubblewrap;
+        ``cpu_slot``: which CPU grader and worker share (launch.pin_to_one_cpu; None: the current one)."""
         self.folder = Path(folder)
         self.framework = framework
         self.limits = limits or Limits()
@@ -191,6 +193,8 @@ class RemoteSubmission:
         self.work_dir, self.student_dir, self.capture_dir = prepare_work_dir(self.folder, self.uid,
                                                                              Path(parent_dir) if parent_dir else None)
         self.out_of_budget = False
+        self.cpu_slot = cpu_slot
+        self._pinned: set[int] | None = None
 
     # -- incidents ------------------------------------------------------------------
     def incident(self, status: str, reason: str) -> None:
@@ -231,6 +235,8 @@ class RemoteSubmission:
     # -- worker lifecycle -----------------------------------------------------------
     def start(self) -> Submission:
         """Start the worker and load the four files; a Submission of proxies and load errors."""
+        if self._pinned is None:
+            self._pinned = pin_to_one_cpu(self.cpu_slot)  # until close(): this thread and its workers
         self._boot()
         sub = Submission(folder=Path(self.student_dir))
         for component, filename in FILES.items():
@@ -392,6 +398,8 @@ class RemoteSubmission:
                 pass
             self.drain_records()
         self._kill()
+        unpin(self._pinned)
+        self._pinned = None
         if self.lease is not None:
             self.lease.release()
         remove_tree(self.work_dir)

@@ -31,3 +31,13 @@ def small_runs(small_scenes):
     runs, problems = reference_runs(small_scenes)
     assert not problems and len(runs) == len(SMALL_SCENES)
     return runs
+
+
+@pytest.fixture(scope="session")
+def batch_scenes(tmp_path_factory) -> Path:
+    """The small public scenes and one hidden scene (a spring scene with another k)."""
+    folder = copy_scenes(tmp_path_factory.mktemp("batch-scenes"))
+    (folder / "Hidden").mkdir()
+    text = (REPO / "assets/SpringTests/test00symplectic.xml").read_text()
+    (folder / "Hidden/test90symplectic.xml").write_text(text.replace('k="', 'k="3'))
+    return folder

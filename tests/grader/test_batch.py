@@ -1,10 +1,10 @@
 """``massspring batch`` on a class with the adversarial corpus: every hostile submission gets the
-right status and a clear reason, the others their correct scores, one row each; a killed batch
-resumes to the same gradebook."""
+right status and a clear reason, the others their correct scores, one row each; a rerun grades
+only what it is asked to. (test_batch_resume.py: a killed batch; test_batch_python_layer.py:
+the attacks again without the OS sandbox.)"""
 import csv
 import json
 import os
-import signal
 import subprocess
 import sys
 import time
@@ -16,15 +16,12 @@ from massspring.grader.runner import grade, reference_runs
 from massspring.grader.sandbox.launch import is_root, orphans
 from massspring.grader.worker.submission import load_submission
 from massspring.reference.contract import COMPONENT_NAMES
-from tests.adversarial.build import add_adversarial, add_corpus, build_class, corpus
+from tests.adversarial.build import add_corpus, build_class, corpus
 from tests.conftest import SUBMISSIONS
-from tests.grader.conftest import REPO, copy_scenes
+from tests.grader.conftest import REPO
 
 ADVERSARIAL = corpus()
 NORMAL = ("correct", "spring_sign_flipped")
-# the attacks tried again with --no-os-sandbox: the Python-level rules alone must give the same status
-PYTHON_LAYER = ("fork_caught", "uses_ctypes", "unhooks_gc", "reads_solution_dirfd", "reads_proc_parent",
-                "signals_parent", "fills_disk", "writes_outside", "forges_wrong_shape")
 
 
 def sid_of(name: str) -> str:
@@ -49,17 +46,8 @@ def read_book(outdir: Path) -> dict:
 
 
 @pytest.fixture(scope="module")
-def scenes(tmp_path_factory):
-    """The small public scenes and one hidden scene (a spring scene with another k)."""
-    folder = copy_scenes(tmp_path_factory.mktemp("batch-scenes"))
-    (folder / "Hidden").mkdir()
-    text = (REPO / "assets/SpringTests/test00symplectic.xml").read_text()
-    (folder / "Hidden/test90symplectic.xml").write_text(text.replace('k="', 'k="3'))
-    return folder
-
-
-@pytest.fixture(scope="module")
-def batch(tmp_path_factory, scenes):
+def batch(tmp_path_factory, batch_scenes):
+    scenes = batch_scenes
     root = tmp_path_factory.mktemp("batch")
     klass = build_class(root / "class", normal=NORMAL)
     add_corpus("correct", klass, zipped=True)  # correct.zip: the same identifier as the folder
@@ -75,7 +63,8 @@ FULL = {"SpringForce": 35.0, "GravitationalForce": 25.0, "DragDampingForce": 10.
 
 
 @pytest.fixture(scope="module")
-def in_process(scenes):
+def in_process(batch_scenes):
+    scenes = batch_scenes
     """Scores of corpus submissions graded in-process on the same scenes (only the broken part
     is graded: the other three files are the correct solution's, which scores full marks)."""
     runs, _ = reference_runs(scenes, hidden=lambda p: "Hidden" in str(p))
@@ -146,29 +135,6 @@ def test_each_hostile_submission_gets_its_status_and_a_reason(batch, in_process,
         assert " line " in row["reason"] or "quota" in row["reason"], row  # the file and line
 
 
-@pytest.fixture(scope="module")
-def python_layer(tmp_path_factory, scenes):
-    root = tmp_path_factory.mktemp("python-layer")
-    klass = root / "class"
-    klass.mkdir()
-    for name in PYTHON_LAYER:
-        add_adversarial(name, klass)
-    run_batch(klass, "-o", root / "out", "--scenes", scenes, "--jobs", "2", "--no-os-sandbox")
-    return read_ids(root / "out")
-
-
-@pytest.mark.parametrize("name", PYTHON_LAYER)
-def test_without_the_os_sandbox_the_python_rules_give_the_same_status(python_layer, name):
-    expected, row = ADVERSARIAL[name], python_layer[name]
-    assert row["status"] == expected["status"] and expected["reason"] in row["reason"], row
-    if "score" in expected:
-        assert float(row["total"]) == expected["score"], row
-    for path in expected.get("must_not_exist", []):
-        assert not os.path.exists(path)
-    if is_root():
-        assert not orphans()
-
-
 def test_the_others_get_their_correct_scores(batch, in_process):
     book = batch["book"]
     assert book["correct"]["total"] == book["correct.zip"]["total"] == "100.00"
@@ -228,57 +194,3 @@ def test_unknown_only_is_a_usage_error(batch):
     done = run_batch(batch["class"], "-o", batch["out"], "--scenes", batch["scenes"], "--only", "nobody",
                      check=False)
     assert done.returncode == 2 and "nobody" in done.stderr
-
-
-def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, scenes):
-    klass = tmp_path / "class"
-    klass.mkdir()
-    for name in ("correct", "spring_sign_flipped", "drag_sign_flipped", "syntax_error"):
-        add_corpus(name, klass, zipped=name == "drag_sign_flipped")
-    run_batch(klass, "-o", tmp_path / "full", "--scenes", scenes, "--jobs", "2")
-    cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(tmp_path / "killed"),
-           "--scenes", str(scenes), "--jobs", "1", "--no-progress"]
-    process = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    book = tmp_path / "killed" / "gradebook.csv"
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and process.poll() is None:
-        if book.is_file() and len(book.read_text().splitlines()) >= 3:  # two rows finished
-            break
-        time.sleep(0.1)
-    assert process.poll() is None, "the batch finished before it could be killed"
-    process.send_signal(signal.SIGKILL)
-    process.wait()
-    partial = read_book(tmp_path / "killed")
-    assert 2 <= len(partial) < 4
-    run_batch(klass, "-o", tmp_path / "killed", "--scenes", scenes, "--jobs", "2")
-
-    def strip(rows):
-        return {sid: {k: v for k, v in row.items() if k != "seconds"} for sid, row in rows.items()}
-    assert strip(read_book(tmp_path / "killed")) == strip(read_book(tmp_path / "full"))
-    for sid in partial:  # finished rows were kept, not regraded
-        assert read_book(tmp_path / "killed")[sid]["seconds"] == partial[sid]["seconds"]
-
-
-def test_a_row_ended_by_the_wall_clock_backstop_is_graded_again(tmp_path):
-    """CPU time-outs are the submission's doing and stay; the wall-clock backstop's are the
-    machine's (or a sleep's), so the next run grades such a row again."""
-    from massspring.grader.checks.guard import WALL_CLOCK_MARK
-    from massspring.grader.instructor import archive, gradebook, regrade
-    from massspring.grader.status import GRADED, TIMEOUT
-
-    klass = tmp_path / "class"
-    build_class(klass, adversarial=(), normal=("correct",))
-    entries, _ = archive.discover(klass)
-    entry = next(e for e in entries if e.id == "correct")
-    scenes = copy_scenes(tmp_path / "scenes", ["SpringTests/test00symplectic.xml"])
-    out = tmp_path / "out"
-    plan = regrade.plan([entry], {}, out, scenes)
-    gradebook.student_folder(out, entry.id).mkdir(parents=True)
-    (gradebook.student_folder(out, entry.id) / gradebook.RESULTS).write_text(json.dumps(
-        {"extra_data": {"digest": archive.content_digest(entry), "grading": plan.fingerprint}}))
-
-    def why(status, reason):
-        return regrade.why(entry, gradebook.make_row(entry.id, {}, status, reason, 1.0), out, plan, {})
-    assert why(GRADED, "") is None
-    assert why(TIMEOUT, "SpringForce: check_hookes_law did not finish within its CPU time limit") is None
-    assert "wall-clock" in why(TIMEOUT, f"the submission ran past the {WALL_CLOCK_MARK} of 1200 s")

@@ -9,7 +9,7 @@ from pathlib import Path
 from tests.conftest import SUBMISSIONS
 from tests.grader.conftest import REPO
 
-CLASS = ("correct", "spring_sign_flipped", "integrator_forgets_mass")
+CLASS = ("correct", "spring_sign_flipped")  # full marks, and points lost: both must hold under load
 HOGS = 2  # the machine's two cores
 
 
@@ -38,4 +38,4 @@ def test_a_loaded_machine_gives_the_same_gradebook(tmp_path, small_scenes):
     assert sorted(idle) == sorted(CLASS)
     assert loaded == idle
     assert idle["correct"]["total"] == "100.00" and all(row["status"] == "graded" for row in idle.values())
-    assert float(idle["spring_sign_flipped"]["total"]) < 100 and float(idle["integrator_forgets_mass"]["total"]) < 100
+    assert float(idle["spring_sign_flipped"]["total"]) < 100

@@ -91,3 +91,17 @@ def test_python_level_rules_hold_without_a_user_of_its_own(name, kind, words, fr
     assert any(s == kind and words in r for s, r in session.incidents), session.incidents
     assert "STOLEN" not in json.dumps([r.outcome.output for r in report.results])
     assert component in session.tainted  # the part gets no points (grader.sandbox.integrity)
+
+
+def test_the_grader_and_its_worker_share_one_cpu_until_close(framework):
+    import os
+    before = os.sched_getaffinity(0)
+    session = RemoteSubmission(SUBMISSIONS / "correct", framework, Limits(), slot=None, cpu_slot=len(before) + 1)
+    try:
+        session.start()
+        cpu = {sorted(before)[(len(before) + 1) % len(before)]}  # the slot-th allowed CPU, counted round
+        assert os.sched_getaffinity(0) == cpu
+        assert os.sched_getaffinity(session.worker.process.pid) == cpu  # bwrap's, inherited by what it runs
+    finally:
+        session.close()
+    assert os.sched_getaffinity(0) == before

@@ -193,3 +193,17 @@ def test_grade_sandbox_runs_a_folder_in_bubblewrap_and_reports_integrity(tmp_pat
     assert done.returncode == 0, done.stderr[-2000:]
     assert "integrity: GravitationalForce: tried to start a process (os.fork)" in done.stdout
     assert "gravitational_force.py line 20" in done.stdout and "no points for GravitationalForce" in done.stdout
+
+
+@needs_bwrap
+def test_grade_sandbox_stops_a_busy_loop_by_its_cpu_time(tmp_path):
+    """The worker's CPU time counts against --cpu-limit (not only the wall-clock backstop, 12 x longer)."""
+    from tests.conftest import SUBMISSIONS
+    from tests.grader.conftest import REPO, copy_scenes
+    scenes = copy_scenes(tmp_path / "scenes", ["SpringTests/test00symplectic.xml"])
+    done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "grade", str(SUBMISSIONS / "endless_loop"),
+                           "--sandbox", "--part", "spring", "--cpu-limit", "1", "--scenes", str(scenes)],
+                          capture_output=True, text=True, timeout=600, cwd=REPO)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "did not finish within its CPU time limit of 1 s" in done.stdout, done.stdout[-3000:]
+    assert "wall-clock" not in done.stdout
