@@ -170,8 +170,11 @@ def test_the_pytest_plugin_is_found_through_its_entry_point(installed):
     """No conftest and no checkout: ``pytest --massspring DIR`` in the fresh venv, from the empty folder."""
     python, _, work, scenes = installed
 
+    (work / "pytest.ini").write_text("[pytest]\n")  # not the checkout's pyproject.toml above the folders graded
+
     def pytest_counts(*args):
-        done = subprocess.run([str(python), "-m", "pytest", "-p", "no:cacheprovider", "-q", *map(str, args)], cwd=work,
+        done = subprocess.run([str(python), "-m", "pytest", "-c", "pytest.ini", "-p", "no:cacheprovider", "-q",
+                               *map(str, args)], cwd=work,
                               capture_output=True, text=True, timeout=600)
         summary = done.stdout.strip().splitlines()[-1] if done.stdout.strip() else ""
         return {w: int(n) for n, w in re.findall(r"(\d+) (passed|failed|skipped|deselected|error)", summary)}, done.stdout

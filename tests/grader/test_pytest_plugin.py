@@ -21,7 +21,12 @@ from tests.grader.conftest import REPO
 
 
 def pytest_run(python, cwd: Path, *args: str, timeout: float = 900) -> tuple[dict, str]:
-    done = subprocess.run([str(python), "-m", "pytest", "-p", "no:cacheprovider", *map(str, args)], cwd=cwd,
+    """pytest in ``cwd`` with the ini file there (an empty one unless the test wrote it): not this
+    project's pyproject.toml, which pytest would find above the submission folders (-n auto)."""
+    ini = cwd / "pytest.ini"
+    if not ini.exists():
+        ini.write_text("[pytest]\n")
+    done = subprocess.run([str(python), "-m", "pytest", "-c", str(ini), "-p", "no:cacheprovider", *map(str, args)], cwd=cwd,
                           capture_output=True, text=True, timeout=timeout)
     summary = done.stdout.strip().splitlines()[-1] if done.stdout.strip() else ""
     counts = {word: int(n) for n, word in re.findall(r"(\d+) (passed|failed|skipped|deselected|error)", summary)}
