@@ -7,7 +7,7 @@ SUBMISSIONS = Path(__file__).resolve().parent / "submissions"
 
 
 def pytest_configure(config):
-    config.addinivalue_line("markers", "slow: builds and installs things (a wheel or a handout in a fresh venv)")
+    config.addinivalue_line("markers", "slow: builds and installs things, or grades a class: scheduled first")
 
     # Without a working bubblewrap (a plain machine with only Python and pip) batch refuses to run
     # student code; the tests then grade with the Python-level rules alone, as --no-os-sandbox
@@ -15,3 +15,9 @@ def pytest_configure(config):
     from massspring.grader.sandbox import bwrap
     if bwrap.available() is None:
         os.environ.setdefault("MASSSPRING_NO_OS_SANDBOX", "1")
+
+
+def pytest_collection_modifyitems(items):
+    """The slow files first (a stable sort keeps each file's order): with pytest-xdist handing out
+    whole files, the last file to finish on one core, while the other waits, is then a short one."""
+    items.sort(key=lambda item: item.get_closest_marker("slow") is None)

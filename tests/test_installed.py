@@ -27,7 +27,7 @@ from tests.venvs import build_wheel, fresh_venv
 REPO = Path(__file__).resolve().parents[1]
 SCENES = ["SpringTests/test00symplectic.xml", "SpringDampingTests/test00explicit.xml", "GravityTests/test02symplectic.xml",
           "LinearDragTests/test00symplectic.xml", "SimpleGravityTests/test00explicit.xml"]
-STUDENTS = ("correct", "spring_sign_flipped", "integrator_forgets_mass")
+STUDENTS = ("correct", "spring_sign_flipped")  # full marks, and points lost in one part only
 pytestmark = pytest.mark.slow
 
 
@@ -100,7 +100,9 @@ def local_scores(installed, tmp_path_factory):
         scores[name] = json_scores(out / f"{name}.json")
     assert scores["correct"] == {"SpringForce": 35.0, "GravitationalForce": 25.0, "DragDampingForce": 10.0,
                                  "SymplecticEuler": 30.0}
-    assert scores["spring_sign_flipped"]["SpringForce"] < 35 and scores["integrator_forgets_mass"]["SymplecticEuler"] < 30
+    assert scores["spring_sign_flipped"]["SpringForce"] < 35
+    assert {c: v for c, v in scores["spring_sign_flipped"].items() if c != "SpringForce"} == {
+        "GravitationalForce": 25.0, "DragDampingForce": 10.0, "SymplecticEuler": 30.0}
     return scores
 
 

@@ -20,6 +20,8 @@ from tests.adversarial.build import add_corpus, build_class, corpus
 from tests.conftest import SUBMISSIONS
 from tests.grader.conftest import REPO
 
+pytestmark = pytest.mark.slow  # a graded class: scheduled first (tests/conftest.py)
+
 ADVERSARIAL = corpus()
 NORMAL = ("correct", "spring_sign_flipped")
 

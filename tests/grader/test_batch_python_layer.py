@@ -8,6 +8,8 @@ from massspring.grader.sandbox.launch import is_root, orphans
 from tests.adversarial.build import add_adversarial, corpus
 from tests.grader.test_batch import read_ids, run_batch
 
+pytestmark = pytest.mark.slow  # a graded class: scheduled first (tests/conftest.py)
+
 ADVERSARIAL = corpus()
 PYTHON_LAYER = ("fork_caught", "uses_ctypes", "unhooks_gc", "reads_solution_dirfd", "reads_proc_parent",
                 "signals_parent", "fills_disk", "writes_outside", "forges_wrong_shape")

@@ -6,9 +6,13 @@ import subprocess
 import sys
 import time
 
+import pytest
+
 from tests.adversarial.build import add_corpus, build_class
 from tests.grader.conftest import REPO, copy_scenes
 from tests.grader.test_batch import read_book, run_batch
+
+pytestmark = pytest.mark.slow  # a graded class: scheduled first (tests/conftest.py)
 
 
 def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, small_scenes):

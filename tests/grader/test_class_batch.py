@@ -16,6 +16,8 @@ from massspring.grader.instructor.roster import read_roster
 from tests.conftest import SUBMISSIONS
 from tests.grader.conftest import REPO
 
+pytestmark = pytest.mark.slow  # a graded class: scheduled first (tests/conftest.py)
+
 CLASS = {"alice": "spring_sign_flipped", "bob": "spring_sign_flipped", "carol": "gravity_over_l",
          "dave": "drag_sign_flipped", "erin": "correct", "frank": "syntax_error"}
 ROSTER = "id,name,email\nalice,Alice A,alice@uni.edu\nbob,Bob B,bob@uni.edu\ncarol,Carol C,carol@uni.edu\n" \

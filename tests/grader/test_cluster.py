@@ -9,6 +9,8 @@ import pytest
 from tests.adversarial.build import add_corpus
 from tests.grader.test_batch import read_book, run_batch
 
+pytestmark = pytest.mark.slow  # a graded class: scheduled first (tests/conftest.py)
+
 distributed = pytest.importorskip("distributed", reason="the cluster extra (dask, distributed) is not installed")
 
 CLASS = ("correct", "spring_sign_flipped", "drag_sign_flipped", "syntax_error")

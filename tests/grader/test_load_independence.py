@@ -6,8 +6,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from tests.conftest import SUBMISSIONS
 from tests.grader.conftest import REPO
+
+pytestmark = pytest.mark.slow  # a graded class: scheduled first (tests/conftest.py)
 
 CLASS = ("correct", "spring_sign_flipped")  # full marks, and points lost: both must hold under load
 HOGS = 2  # the machine's two cores
