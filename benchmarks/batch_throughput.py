@@ -8,11 +8,16 @@ on 2 cores. Prints submissions per minute and the batch's own summary.
 
     python benchmarks/batch_throughput.py                 # 200 submissions, 2 jobs
     python benchmarks/batch_throughput.py -n 40 --jobs 2  # a quicker estimate
+    python benchmarks/batch_throughput.py -n 40 --compare-pinning  # also the old way, in turns
+
+``--compare-pinning`` grades the class twice more, the old way (grader and worker on any core,
+MASSSPRING_NO_CPU_PIN=1) and the default (one core per grading), and prints the ratio.
 """
 from __future__ import annotations
 
 import argparse
 import csv
+import os
 import shutil
 import subprocess
 import sys
@@ -67,12 +72,23 @@ def build(folder: Path, count: int) -> Counter:
     return kinds
 
 
+def grade_class(klass: Path, out: Path, args, env=None) -> tuple[float, subprocess.CompletedProcess]:
+    """(wall seconds, the finished process) of one ``massspring batch`` of the class."""
+    started = time.monotonic()
+    done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(out),
+                           "--scenes", args.scenes, "--jobs", str(args.jobs), "--no-progress"],
+                          cwd=REPO, capture_output=True, text=True, env={**os.environ, **(env or {})})
+    return time.monotonic() - started, done
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("-n", "--submissions", type=int, default=200)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--scenes", default=str(REPO / "assets"))
     parser.add_argument("--keep", metavar="DIR", help="build and grade in DIR and keep it")
+    parser.add_argument("--compare-pinning", action="store_true",
+                        help="time the old way (any core) beside the default (one core per grading)")
     args = parser.parse_args(argv)
     root = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="massspring-throughput-"))
     try:
@@ -83,11 +99,7 @@ def main(argv=None) -> int:
         kinds = build(klass, args.submissions)
         print(f"batch throughput: {args.submissions} submissions ({', '.join(f'{n} {k}' for k, n in kinds.items())}), "
               f"--jobs {args.jobs}, scenes {args.scenes}")
-        started = time.monotonic()
-        done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(out),
-                               "--scenes", args.scenes, "--jobs", str(args.jobs), "--no-progress"],
-                              cwd=REPO, capture_output=True, text=True)
-        seconds = time.monotonic() - started
+        seconds, done = grade_class(klass, out, args)
         if done.returncode != 0:
             print(done.stderr[-3000:])
             return 1
@@ -100,6 +112,14 @@ def main(argv=None) -> int:
         print(f"wall time {seconds:.1f} s: {rate:.1f} submissions per minute "
               f"(200 submissions: {projected / 60:.1f} min; target < {TARGET_SECONDS // 60} min: "
               f"{'PASS' if projected < TARGET_SECONDS else 'MISS'})")
+        if args.compare_pinning:
+            times = {}
+            for way, env in (("any core (old)", {"MASSSPRING_NO_CPU_PIN": "1"}), ("one core (default)", {})):
+                shutil.rmtree(out, ignore_errors=True)
+                times[way], _ = grade_class(klass, out, args, env)
+                print(f"{way}: {times[way]:.1f} s")
+            old, new = times.values()
+            print(f"one core / any core: {new / old:.2f}")
         return 0
     finally:
         if not args.keep:

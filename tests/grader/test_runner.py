@@ -34,6 +34,12 @@ def runs(all_runs):
     return [r for r in all_runs if r.steps <= MAX_STEPS]
 
 
+@pytest.fixture(scope="session")
+def short_runs(runs):
+    """The scenes of at most 200 steps: enough for a bug whose expected checks are property checks."""
+    return [r for r in runs if r.steps <= 200]
+
+
 def corpus(crash=None):
     for folder in sorted(SUBMISSIONS.iterdir()):
         path = folder / "expected.json"
@@ -69,11 +75,12 @@ def test_unedited_template_grades_cleanly_to_zero(runs):
 
 
 @pytest.mark.parametrize("folder,expected", corpus(crash=False))
-def test_bug_costs_points_in_its_component(runs, folder, expected):
+def test_bug_costs_points_in_its_component(short_runs, folder, expected):
     """Only the broken component is graded here: the others are byte-identical to the correct
-    solution (test_corpus checks that), which scores full marks."""
+    solution (test_corpus checks that), which scores full marks. The checks expected to catch
+    each bug are property checks (test_corpus), so the short scenes are enough."""
     broken = expected["component"]
-    report = grade(load_submission(folder), runs, free_run=False, components=(broken,))
+    report = grade(load_submission(folder), short_runs, free_run=False, components=(broken,))
     got, out_of = report.component_score(broken)
     assert got < out_of, f"{folder.name}: {broken} kept full marks"
     failed = [r for r in report.results if r.component == broken and not r.outcome.passed]
