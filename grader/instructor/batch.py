@@ -1,9 +1,8 @@
 """``massspring batch``: grade a whole class, each submission sandboxed, resumable.
 
 The main process computes (or loads) the reference runs once, then forks one trusted
-grading process per submission, ``jobs`` at a time. Each stages the submission into a
-private folder (grader.archive), starts its sandboxed worker (grader.remote, grader.sandbox)
-and runs the same checks as ``massspring grade`` against it; it writes
+grading process per submission, ``jobs`` at a time. Each grades it (grader.instructor.one_submission:
+staged into a private folder, a sandboxed worker, the same checks as ``massspring grade``); it writes
 OUTDIR/students/<id>/results.json, feedback.md and feedback.html (plots, grader.report.html)
 atomically (a folder of their own, so no id can collide with the gradebook) and hands its
 gradebook row back. The main process rewrites
@@ -28,7 +27,6 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-
 
 from massspring.grader.instructor import archive, one_submission
 from massspring.grader.instructor import class_report, gradebook, regrade, roster as rosters
@@ -62,6 +60,7 @@ class BatchOptions:
     more_scenes: tuple[Path, ...] = ()  # further folders of scenes, graded besides ``scenes`` (--scenes again)
     wall_timeout: float | None = None  # wall-clock backstop per submission (None: remote.wall_backstop(timeout))
     check_limit: TimeLimit | None = None  # per property check (None: runner.PROPERTY_LIMIT)
+    os_sandbox: bool = True  # every submission inside bubblewrap (grader.sandbox.bwrap); False: --no-os-sandbox
 
     @property
     def scene_folders(self) -> list[Path]:
@@ -71,7 +70,6 @@ class BatchOptions:
     def wall_budget(self) -> float:
         from massspring.grader.sandbox.remote import wall_backstop
         return wall_backstop(self.timeout) if self.wall_timeout is None else self.wall_timeout
-    os_sandbox: bool = True  # every submission inside bubblewrap (grader.sandbox.bwrap); False: --no-os-sandbox
 
 
 class _Terminated(BaseException):
