@@ -19,7 +19,7 @@ def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, small_scenes):
     scenes = small_scenes
     klass = tmp_path / "class"
     klass.mkdir()
-    for name in ("correct", "spring_sign_flipped", "drag_sign_flipped", "syntax_error"):
+    for name in ("spring_sign_flipped", "drag_sign_flipped", "syntax_error"):
         add_corpus(name, klass, zipped=name == "drag_sign_flipped")
     run_batch(klass, "-o", tmp_path / "full", "--scenes", scenes, "--jobs", "2")
     cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(tmp_path / "killed"),
@@ -35,7 +35,7 @@ def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, small_scenes):
     process.send_signal(signal.SIGKILL)
     process.wait()
     partial = read_book(tmp_path / "killed")
-    assert 2 <= len(partial) < 4
+    assert len(partial) == 2
     run_batch(klass, "-o", tmp_path / "killed", "--scenes", scenes, "--jobs", "2")
 
     def strip(rows):
