@@ -96,20 +96,27 @@ class _Args(list):
 
     def __init__(self, *args):
         super().__init__(args)
-        self.made: list[str] = []
+        self.folders: set[str] = set()  # made here (--dir, a tmpfs): the folder itself, empty
+        self.trees: list[str] = []  # bound from the host: the folder and everything below it
+
+    def exists(self, path: str) -> bool:
+        return path in self.folders or _under(path, self.trees)
 
     def mount(self, *option_and_paths) -> None:
         target = option_and_paths[-1]
         parents = []
         parent = os.path.dirname(target.rstrip("/"))
-        while parent != "/" and not _under(parent, self.made):
+        while parent != "/" and not self.exists(parent):
             parents.append(parent)
             parent = os.path.dirname(parent)
         for folder in reversed(parents):
             self += ["--perms", "0755", "--dir", folder]
-            self.made.append(folder)
+            self.folders.add(folder)
         self += list(option_and_paths)
-        self.made.append(target)
+        if "bind" in option_and_paths[0]:
+            self.trees.append(target)
+        else:
+            self.folders.add(target)
 
 
 def command(bwrap: str, framework_root: str, work_dir: str, disk_bytes: int, hidden=(), drop_to_user: bool = False) -> list[str]:

@@ -207,3 +207,18 @@ def test_grade_sandbox_stops_a_busy_loop_by_its_cpu_time(tmp_path):
     assert done.returncode == 0, done.stderr[-2000:]
     assert "did not finish within its CPU time limit of 1 s" in done.stdout, done.stdout[-3000:]
     assert "wall-clock" not in done.stdout
+
+
+def test_every_missing_parent_of_a_mount_point_is_made_passable():
+    """A folder made for one mount (/tmp, for numpy in a venv under /tmp) says nothing of the
+    folders below it: /tmp/batch/sandbox must be made 0755 too, not left to bwrap (0700, which
+    the worker's user cannot pass once it has dropped root: every row was an error)."""
+    from massspring.grader.sandbox.bwrap import _Args
+    args = _Args("bwrap")
+    args.mount("--ro-bind", "/tmp/venv/site-packages/numpy", "/tmp/venv/site-packages/numpy")
+    args.mount("--ro-bind", "/tmp/batch/framework", "/tmp/batch/framework")
+    args.mount("--tmpfs", "/tmp/batch/sandbox/one")
+    args.mount("--ro-bind", "/tmp/venv/site-packages/numpy/core", "/tmp/venv/site-packages/numpy/core")
+    made = [args[i + 1] for i, a in enumerate(args) if a == "--dir"]
+    assert made == ["/tmp", "/tmp/venv", "/tmp/venv/site-packages", "/tmp/batch", "/tmp/batch/sandbox"]
+    assert all(args[i - 2:i] == ["--perms", "0755"] for i, a in enumerate(args) if a == "--dir")
