@@ -120,10 +120,8 @@ def grade_gradescope(root: Path) -> dict:
     """Grade ROOT/submission against the scenes in ROOT/source; write ROOT/results/results.json."""
     from massspring.grader.instructor import archive
     from massspring.grader.instructor.batch import BatchOptions
-    from massspring.grader.instructor.one_submission import Context, grade_entry, load_runs, make_work_root, \
-        public_digests
+    from massspring.grader.instructor.one_submission import Context, grade_entry, load_runs, make_work_root
     from massspring.grader.instructor.gradebook import student_folder
-    from massspring.grader.runner import reference_runs
     from massspring.grader.sandbox import bwrap
     from massspring.grader.sandbox.launch import remove_tree
 
@@ -134,10 +132,7 @@ def grade_gradescope(root: Path) -> dict:
     runs, problems = load_runs(source / "assets", source / "assets")
     hidden_dir = source / "scenes" / "hidden"
     if hidden_dir.is_dir():
-        import hashlib
-        public = public_digests(source / "assets")
-        more, more_problems = reference_runs(hidden_dir, names_root=source / "scenes", hidden=lambda p: hashlib.sha256(
-            Path(p).read_bytes()).hexdigest() not in public)
+        more, more_problems = load_runs(hidden_dir, source / "assets", names_root=source / "scenes")
         runs, problems = runs + more, problems + more_problems
     work_root, framework = make_work_root()
     try:

@@ -36,12 +36,13 @@ def public_digests(folder) -> set[str]:
     return {hashlib.sha256(Path(p).read_bytes()).hexdigest() for p in find_scenes(folder)}
 
 
-def load_runs(scenes, public_scenes):
-    """Reference runs of ``scenes``; a scene is hidden unless identical to a public one."""
+def load_runs(scenes, public_scenes, names_root=None):
+    """Reference runs of ``scenes``; a scene is hidden unless identical to a public one.
+    ``names_root``: what scene names are relative to (runner.reference_runs)."""
     from massspring.grader.runner import reference_runs
     public = public_digests(public_scenes)
-    runs, problems = reference_runs(scenes, hidden=lambda p: hashlib.sha256(Path(p).read_bytes()).hexdigest()
-                                    not in public)
+    runs, problems = reference_runs(scenes, names_root=names_root,
+                                    hidden=lambda p: hashlib.sha256(Path(p).read_bytes()).hexdigest() not in public)
     return runs, problems
 
 

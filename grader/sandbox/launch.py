@@ -213,7 +213,8 @@ def pin_to_one_cpu(slot: int | None = None) -> set[int] | None:
 
     The grader and its worker take turns (a request, then a reply) thousands of times per
     submission; with the two on different cores every turn wakes the other core, and the same
-    checks took 1.7 times the CPU and wall time they take on one core (benchmarks/sandbox_start.py).
+    checks took about twice the CPU and wall time they take on one core (1.7 and 2.2 times in two
+    runs of benchmarks/sandbox_start.py).
     Limits are CPU time, so this changes no grade, only how fast it comes.
     """
     if not hasattr(os, "sched_setaffinity") or os.environ.get(NO_PIN_ENV):
