@@ -8,7 +8,6 @@ import csv
 import importlib.util
 import json
 import os
-import re
 import shutil
 import subprocess
 import zipfile
@@ -22,6 +21,7 @@ from massspring.reference.contract import COMPONENT_NAMES
 from tests.adversarial.build import add_adversarial, add_corpus
 from tests.conftest import SUBMISSIONS
 from tests.grader.conftest import copy_scenes
+from tests.grader.test_pytest_plugin import pytest_run  # pytest with the ini file of its own folder
 from tests.venvs import build_wheel, fresh_venv
 
 REPO = Path(__file__).resolve().parents[1]
@@ -171,19 +171,11 @@ def test_simulate_render_plot_and_bench_run_without_the_checkout(installed, tmp_
 def test_the_pytest_plugin_is_found_through_its_entry_point(installed):
     """No conftest and no checkout: ``pytest --massspring DIR`` in the fresh venv, from the empty folder."""
     python, _, work, scenes = installed
-
-    (work / "pytest.ini").write_text("[pytest]\n")  # not the checkout's pyproject.toml above the folders graded
-
-    def pytest_counts(*args):
-        done = subprocess.run([str(python), "-m", "pytest", "-c", "pytest.ini", "-p", "no:cacheprovider", "-q",
-                               *map(str, args)], cwd=work,
-                              capture_output=True, text=True, timeout=600)
-        summary = done.stdout.strip().splitlines()[-1] if done.stdout.strip() else ""
-        return {w: int(n) for n, w in re.findall(r"(\d+) (passed|failed|skipped|deselected|error)", summary)}, done.stdout
-    counts, out = pytest_counts("--massspring", REPO / "student_template", "--massspring-scenes", scenes)
+    counts, out = pytest_run(python, work, "-q", "--massspring", REPO / "student_template", "--massspring-scenes", scenes)
     assert set(counts) == {"skipped"} and counts["skipped"] > sum(map(len, PROPERTY_CHECKS.values())), out
-    counts, out = pytest_counts("--massspring", SUBMISSIONS / "correct", "--massspring-scenes", scenes, "-k", "drag")
+    counts, out = pytest_run(python, work, "-q", "--massspring", SUBMISSIONS / "correct", "--massspring-scenes", scenes,
+                             "-k", "drag")
     assert set(counts) == {"passed", "deselected"} and counts["passed"] > len(PROPERTY_CHECKS["DragDampingForce"]), out
-    counts, out = pytest_counts("--massspring", SUBMISSIONS / "spring_sign_flipped", "--massspring-scenes", scenes,
-                                "-k", "spring")
+    counts, out = pytest_run(python, work, "-q", "--massspring", SUBMISSIONS / "spring_sign_flipped",
+                             "--massspring-scenes", scenes, "-k", "spring")
     assert counts.get("failed", 0) > 0 and counts.get("passed", 0) > 0 and "Traceback" not in out, out
