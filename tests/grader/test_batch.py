@@ -49,15 +49,14 @@ def read_book(outdir: Path) -> dict:
 
 @pytest.fixture(scope="module")
 def batch(tmp_path_factory, batch_scenes):
-    scenes = batch_scenes
     root = tmp_path_factory.mktemp("batch")
     klass = build_class(root / "class", normal=NORMAL)
     add_corpus("correct", klass, zipped=True)  # correct.zip: the same identifier as the folder
     add_corpus("integrator_forgets_mass", klass, zipped=True, top_folder=False)
     out = root / "out"
     started = time.monotonic()
-    done = run_batch(klass, "-o", out, "--scenes", scenes, "--jobs", "2")
-    return {"class": klass, "out": out, "scenes": scenes, "stdout": done.stdout, "stderr": done.stderr,
+    done = run_batch(klass, "-o", out, "--scenes", batch_scenes, "--jobs", "2")
+    return {"class": klass, "out": out, "scenes": batch_scenes, "stdout": done.stdout, "stderr": done.stderr,
             "seconds": time.monotonic() - started, "book": read_book(out)}
 
 
@@ -66,10 +65,9 @@ FULL = {"SpringForce": 35.0, "GravitationalForce": 25.0, "DragDampingForce": 10.
 
 @pytest.fixture(scope="module")
 def in_process(batch_scenes):
-    scenes = batch_scenes
     """Scores of corpus submissions graded in-process on the same scenes (only the broken part
     is graded: the other three files are the correct solution's, which scores full marks)."""
-    runs, _ = reference_runs(scenes, hidden=lambda p: "Hidden" in str(p))
+    runs, _ = reference_runs(batch_scenes, hidden=lambda p: "Hidden" in str(p))
     scores = {}
     for name in ("spring_sign_flipped", "returns_nan", "integrator_forgets_mass"):
         broken = json.loads((SUBMISSIONS / name / "expected.json").read_text())["component"]

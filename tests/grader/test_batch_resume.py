@@ -16,14 +16,13 @@ pytestmark = pytest.mark.slow  # a graded class: scheduled first (tests/conftest
 
 
 def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, small_scenes):
-    scenes = small_scenes
     klass = tmp_path / "class"
     klass.mkdir()
     for name in ("spring_sign_flipped", "drag_sign_flipped", "syntax_error"):
         add_corpus(name, klass, zipped=name == "drag_sign_flipped")
-    run_batch(klass, "-o", tmp_path / "full", "--scenes", scenes, "--jobs", "2")
+    run_batch(klass, "-o", tmp_path / "full", "--scenes", small_scenes, "--jobs", "2")
     cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(tmp_path / "killed"),
-           "--scenes", str(scenes), "--jobs", "1", "--no-progress"]
+           "--scenes", str(small_scenes), "--jobs", "1", "--no-progress"]
     process = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     book = tmp_path / "killed" / "gradebook.csv"
     deadline = time.monotonic() + 120
@@ -36,7 +35,7 @@ def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, small_scenes):
     process.wait()
     partial = read_book(tmp_path / "killed")
     assert len(partial) == 2
-    run_batch(klass, "-o", tmp_path / "killed", "--scenes", scenes, "--jobs", "2")
+    run_batch(klass, "-o", tmp_path / "killed", "--scenes", small_scenes, "--jobs", "2")
 
     def strip(rows):
         return {sid: {k: v for k, v in row.items() if k != "seconds"} for sid, row in rows.items()}
