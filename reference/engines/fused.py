@@ -82,8 +82,8 @@ class FusedStepper:
         """SpringForce.add_gradient into a new gradient (springs are the first force summed)."""
         d, dj, l, c, t = self._d, self._dj, self._l, self._c, self._t
         z = x.view(np.complex128)
-        z.take(self._i, out=d)
-        z.take(self._j, out=dj)
+        z.take(self._i, out=d, mode="clip")
+        z.take(self._j, out=dj, mode="clip")
         d -= dj
         dx, dy = d.real, d.imag
         if self._hypot:
@@ -102,8 +102,8 @@ class FusedStepper:
             if self._damped:
                 w, wj = self._w, self._wj
                 zv = v.view(np.complex128)
-                zv.take(self._i, out=w)
-                zv.take(self._j, out=wj)
+                zv.take(self._i, out=w, mode="clip")
+                zv.take(self._j, out=wj, mode="clip")
                 w -= wj
                 power = np.multiply(dx, w.real, out=t)
                 power += np.multiply(dy, w.imag, out=w.real)  # w.real is no longer needed
