@@ -3,7 +3,8 @@
 ``choose`` names the engine for a run: ``numpy`` unless the run qualifies for another (every
 force and the integrator are the reference's own classes, explicit or symplectic Euler, no
 scene script); then ``floats`` for tiny scenes, ``numba`` for runs long enough to repay
-importing it (when the ``[fast]`` extra is installed), ``fused`` otherwise. The thresholds
+importing it (when the ``[fast]`` extra is installed), ``fused`` for mid-sized scenes, ``numpy``
+above (where fused's strided complex views cost more memory traffic than they save). The thresholds
 are measured by ``benchmarks/engine_speed.py`` (README, "Performance").
 """
 from __future__ import annotations
@@ -17,11 +18,13 @@ ENGINES = ("auto", "numpy", "floats", "fused", "numba")
 # by side on damped cloths: floats / fused = 0.26 at 13 springs, 0.69 at 31, 1.03 at 49).
 FLOAT_FORCES = 40
 FLOAT_PARTICLES = 64
-# numba costs more start-up than fused (importing it and loading its disk cache: about 2.4 s
-# more on a loaded machine, where its import alone took 0.78 s) and saves about half of fused's
-# time per step; on the 19,800-spring cloth, whole processes at 1000 and 5000 steps put the
-# break-even at about 2,500 steps, 4.9e7 spring-steps (benchmarks/engine_speed.py measures it).
+# numba costs about 1 s more start-up than numpy (importing it and loading its disk cache) and
+# takes about a third of its time per step; on the 19,800-spring cloth, whole processes at 1000
+# and 5000 steps put the break-even at 2,500-2,800 steps, 5e7-5.6e7 spring-steps (measured on
+# quiet machines by benchmarks/engine_speed.py, which prints it).
 NUMBA_SPRING_STEPS = 5e7
+# fused / numpy per step, side by side: 0.95 at 180 and 1,984 springs, 1.05 at 19,800, 1.20 at 199,080
+FUSED_MAX_SPRINGS = 5000
 EXPLICIT = ("explicit-euler", "symplectic-euler")
 
 
@@ -67,7 +70,7 @@ def choose(scene, integrator: str, steps: int, components, scripted: bool, reque
             return "floats"
         if numba_available() and springs * steps >= NUMBA_SPRING_STEPS:
             return "numba"
-        return "fused"
+        return "fused" if springs <= FUSED_MAX_SPRINGS else "numpy"
     if reason is not None:
         raise EngineError(f"{scene.spec.path}: --engine {requested} cannot run this: {reason}")
     if requested == "numba" and not numba_available():
