@@ -47,6 +47,11 @@ def read_book(outdir: Path) -> dict:
         return {row["id"]: row for row in csv.DictReader(f)}
 
 
+def without_seconds(rows: dict) -> dict:
+    """Gradebook rows without their timing column, which differs between any two gradings."""
+    return {sid: {k: v for k, v in row.items() if k != "seconds"} for sid, row in rows.items()}
+
+
 @pytest.fixture(scope="module")
 def batch(tmp_path_factory, batch_scenes):
     root = tmp_path_factory.mktemp("batch")

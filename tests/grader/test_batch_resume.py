@@ -10,7 +10,7 @@ import pytest
 
 from tests.adversarial.build import add_corpus, build_class
 from tests.grader.conftest import REPO, copy_scenes
-from tests.grader.test_batch import read_book, run_batch
+from tests.grader.test_batch import read_book, run_batch, without_seconds
 
 pytestmark = pytest.mark.slow  # a graded class: scheduled first (tests/conftest.py)
 
@@ -37,9 +37,7 @@ def test_a_killed_batch_resumes_to_the_same_gradebook(tmp_path, small_scenes):
     assert len(partial) == 2
     run_batch(klass, "-o", tmp_path / "killed", "--scenes", small_scenes, "--jobs", "2")
 
-    def strip(rows):
-        return {sid: {k: v for k, v in row.items() if k != "seconds"} for sid, row in rows.items()}
-    assert strip(read_book(tmp_path / "killed")) == strip(read_book(tmp_path / "full"))
+    assert without_seconds(read_book(tmp_path / "killed")) == without_seconds(read_book(tmp_path / "full"))
     for sid in partial:  # finished rows were kept, not regraded
         assert read_book(tmp_path / "killed")[sid]["seconds"] == partial[sid]["seconds"]
 

@@ -7,17 +7,13 @@ import re
 import pytest
 
 from tests.adversarial.build import add_corpus
-from tests.grader.test_batch import read_book, run_batch
+from tests.grader.test_batch import read_book, run_batch, without_seconds
 
 pytestmark = pytest.mark.slow  # a graded class: scheduled first (tests/conftest.py)
 
 distributed = pytest.importorskip("distributed", reason="the cluster extra (dask, distributed) is not installed")
 
 CLASS = ("correct", "spring_sign_flipped", "drag_sign_flipped", "syntax_error")
-
-
-def strip(rows):
-    return {sid: {k: v for k, v in row.items() if k != "seconds"} for sid, row in rows.items()}
 
 
 @pytest.fixture(scope="module")
@@ -43,7 +39,7 @@ def graded(tmp_path_factory, small_scenes, cluster):
 def test_the_cluster_gradebook_equals_the_local_one(graded):
     local, remote = read_book(graded["root"] / "local"), read_book(graded["root"] / "cluster")
     assert set(remote) == set(CLASS)
-    assert strip(remote) == strip(local)
+    assert without_seconds(remote) == without_seconds(local)
     assert remote["correct"]["total"] == "100.00" and remote["syntax_error"]["status"] == "graded"
     lines = (graded["root"] / "cluster" / "gradebook.csv").read_text().splitlines()
     assert lines[1:] == sorted(lines[1:])
@@ -72,7 +68,7 @@ def test_resume_and_only_through_the_cluster(graded):
     run_batch(graded["class"], "-o", out, "--scenes", graded["scenes"], "--cluster", graded["address"],
               "--only", "spring_sign_flipped")
     after = read_book(out)
-    assert strip(after) == strip(read_book(graded["root"] / "local"))
+    assert without_seconds(after) == without_seconds(read_book(graded["root"] / "local"))
     del seconds["spring_sign_flipped"]
     assert {sid: after[sid]["seconds"] for sid in seconds} == seconds  # the others were not regraded
 
@@ -134,4 +130,4 @@ def test_a_killed_worker_costs_only_a_retry(graded, tmp_path, cluster):
     assert killed is not None, "no worker was busy grading"
     assert process.returncode == 0, stderr[-3000:]
     book = read_book(out)
-    assert strip(book) == strip(read_book(graded["root"] / "local"))  # complete, and no crashed row
+    assert without_seconds(book) == without_seconds(read_book(graded["root"] / "local"))  # complete, and no crashed row
