@@ -1,10 +1,10 @@
 """The compiled engine (the optional ``[fast]`` extra): whole steps in one numba loop.
 
-A step is three passes: the gradient starts as minus simple gravity's m (fx, fy); one pass over
-the springs (and gravitational pairs) computes each push in registers and adds it to both
-ends at once; one over the state entries adds drag and integrates. Sums round in a different order from the
-numpy path's (which adds every i-side push before any j-side one), so results agree with it
-to rounding, far below the oracle's 1e-10. The functions are compiled on first use and
+A step is three passes: the gradient starts as minus simple gravity's m (fx, fy); one pass
+over the springs (and gravitational pairs) computes each push in registers and adds it to both
+ends at once; one over the state entries adds drag and integrates. Sums round in another order
+than the numpy path's (which adds every i-side push before any j-side one), so results agree
+with it to rounding, far below the oracle's 1e-10. The functions are compiled on first use and
 cached on disk (``cache=True``), so only the first run on a machine pays the compilation;
 every run pays importing numba and loading the cache, which ``select`` weighs against the
 run's length.

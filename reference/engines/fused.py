@@ -82,6 +82,7 @@ class FusedStepper:
         """SpringForce.add_gradient into a new gradient (springs are the first force summed)."""
         d, dj, l, c, t = self._d, self._dj, self._l, self._c, self._t
         z = x.view(np.complex128)
+        # the indices are valid; in its default "raise" mode take copies through a buffer for out=
         z.take(self._i, out=d, mode="clip")
         z.take(self._j, out=dj, mode="clip")
         d -= dj
