@@ -11,6 +11,7 @@ import importlib
 import os
 import sys
 
+from massspring.reference.engines.select import ENGINES
 from massspring.reference.scene_file import INTEGRATORS, MAX_STEPS, SceneError
 
 EXIT_USER_ERROR = 2
@@ -39,9 +40,9 @@ def _simulate_parser(sub) -> None:
                         "by default that is a warning and the run goes on, only a non-finite state stops it")
     p.add_argument("--max-steps", type=int, default=MAX_STEPS, metavar="N",
                    help=f"refuse a run of more than N steps (default {MAX_STEPS:.0e}: a tiny dt is usually a typo)")
-    p.add_argument("--engine", default="auto", choices=("auto", "numpy", "floats", "fused", "numba"),
-                   help="evaluation path (README, Performance): numpy is the reference as graded; floats, fused "
-                        "and numba give the same trajectory to rounding; auto (default) picks by scene size and run length")
+    p.add_argument("--engine", default="auto", choices=ENGINES,
+                   help="evaluation path (README, Performance): numpy is the reference as graded; floats, fused, "
+                        "lattice and numba give the same trajectory to rounding; auto (default) picks by scene size and run length")
     p.set_defaults(run=_run_simulate)
 
 

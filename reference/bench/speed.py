@@ -34,7 +34,7 @@ SIZES = {"sun-earth": None, "10": (2, 5), "100": (10, 10), "1,024": (32, 32), "1
          "99,856": (316, 316)}
 QUICK_SIZES = ("sun-earth", "10", "100", "1,024", "10,000")
 FLOATS_MAX_PARTICLES = 100  # above this plain floats are many times slower than numpy: not timed
-ENGINE_ORDER = ("numpy", "floats", "fused", "numba")
+ENGINE_ORDER = ("numpy", "floats", "fused", "lattice", "numba")
 
 
 def add_parser(sub) -> None:
@@ -216,7 +216,7 @@ def section_process(rounds: int) -> None:
     print("  (x C++ from FOSSSIM.md: the C++ tool's process is 0.52 x numpy's at 1000 steps, 0.55 x at 5000; "
           "sun-earth: C++ 0.019 s)")
     fixed = {}
-    for engine in ("fused", "numba"):
+    for engine in ("fused", "lattice", "numba"):
         if engine not in engines:
             continue
         t1 = median[next(n for n, j in enumerate(jobs) if j[2] == engine and j[3] == 1000)]
@@ -224,10 +224,11 @@ def section_process(rounds: int) -> None:
         per_step = (t5 - t1) / 4000
         fixed[engine] = (t1 - 1000 * per_step, per_step)
         print(f"  {engine}: fixed cost {fixed[engine][0]:.3f} s + {per_step * 1e6:.1f} us per step (from the two runs)")
-    if len(fixed) == 2 and fixed["fused"][1] > fixed["numba"][1]:
-        even = (fixed["numba"][0] - fixed["fused"][0]) / (fixed["fused"][1] - fixed["numba"][1])
-        print(f"  numba's break-even on this cloth: {even:,.0f} steps = {even * 19800:.2e} spring-steps "
-              "(reference.engines.select.NUMBA_SPRING_STEPS)")
+    base = "lattice"  # what auto runs the cloth on without numba
+    if "numba" in fixed and fixed[base][1] > fixed["numba"][1]:
+        even = (fixed["numba"][0] - fixed[base][0]) / (fixed[base][1] - fixed["numba"][1])
+        print(f"  numba's break-even against {base} on this cloth: {even:,.0f} steps = {even * 19800:.2e} "
+              "spring-steps (reference.engines.select.NUMBA_SPRING_STEPS)")
     print()
 
 

@@ -1,12 +1,14 @@
 """Evaluation paths ("engines") for the reference's own forces and explicit integrators.
 
 ``numpy`` is the reference as the grader runs it: each force's ``add_gradient`` and the
-integrator's ``step``. The other engines compute the same sums, in the same order, from the
-same constants, for scenes built entirely from the reference's classes:
+integrator's ``step``. The other engines compute the same pushes from the same constants (to
+rounding; ``fused`` in the same order, bit for bit), for scenes built entirely from the
+reference's classes:
 
 - ``floats``: plain Python floats, no numpy call per step (tiny scenes, e.g. sun-earth);
 - ``fused``: numpy with preallocated buffers, cached m g and one ``bincount`` scatter
   (bit for bit the numpy engine's results);
+- ``lattice``: a regular mesh's springs as shifted slices of the state, no gather or scatter;
 - ``numba``: one compiled loop per step (the optional ``[fast]`` extra).
 
 The choice is made once, when the run is built (``select.choose``); a scene with a student's

@@ -26,9 +26,17 @@ class FusedStepper:
         self._symplectic = integrator == "symplectic-euler"
         self._pairs = fallback_pairs(scene)  # gravitation stays the reference's own
         self._m = scene.m
-        n2, s = len(scene.x), table.springs
-        self._n2 = n2
+        self._n2 = len(scene.x)
         self._inverse_mass, self._fixed = scene.inverse_mass, scene.fixed_dofs
+        self._gravity = list(table.gravity)
+        self._drag = list(table.drag)
+        self._hv = np.empty(self._n2)
+        self._has_springs = table.springs > 0
+        self._build_springs(scene, table)
+
+    def _build_springs(self, scene, table: ForceTable) -> None:
+        """The constants and buffers of ``_springs`` (the lattice engine builds its own)."""
+        s = table.springs
         self._k, self._k_l0, self._b, self._damped = table.k, table.k_l0, table.b, table.damped
         self._hypot = s <= HYPOT_PAIRS
         zero = np.flatnonzero(table.l0 == 0)
@@ -42,9 +50,6 @@ class FusedStepper:
         self._d = self._weights[:2 * s].view(np.complex128)  # x_i - x_j, then the push g, in place
         self._dj, self._w, self._wj = (np.empty(s, np.complex128) for _ in range(3))
         self._l, self._c, self._t = (np.empty(s) for _ in range(3))
-        self._gravity = list(table.gravity)
-        self._drag = list(table.drag)
-        self._hv = np.empty(n2)
 
     def step(self, scene, dt: float) -> None:
         grad = self.grad_u(scene.x, scene.v)
@@ -67,7 +72,7 @@ class FusedStepper:
             self.step(scene, dt)
 
     def grad_u(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
-        grad = self._springs(x, v) if len(self._k) else np.zeros(self._n2)
+        grad = self._springs(x, v) if self._has_springs else np.zeros(self._n2)
         if self._pairs is not None:
             self._pairs.add_gradient(x, v, self._m, grad)
         for mg in self._gravity:

@@ -3,8 +3,9 @@
 ``choose`` names the engine for a run: ``numpy`` unless the run qualifies for another (every
 force and the integrator are the reference's own classes, explicit or symplectic Euler, no
 scene script); then ``floats`` for tiny scenes, ``numba`` for runs long enough to repay
-importing it (when the ``[fast]`` extra is installed), ``fused`` for mid-sized scenes, ``numpy``
-above (where fused's strided complex views cost more memory traffic than they save). The thresholds
+importing it (when the ``[fast]`` extra is installed), ``lattice`` for large scenes whose springs
+are mostly a regular mesh, ``fused`` for other mid-sized scenes and ``numpy`` above (where
+fused's strided complex views cost more memory traffic than they save). The thresholds
 are measured by ``benchmarks/engine_speed.py`` (README, "Performance").
 """
 from __future__ import annotations
@@ -13,7 +14,7 @@ import importlib.util
 
 from massspring.reference.scene_file import SceneError
 
-ENGINES = ("auto", "numpy", "floats", "fused", "numba")
+ENGINES = ("auto", "numpy", "floats", "fused", "lattice", "numba")
 # Plain floats beat numpy's per-call overhead up to about 45 springs and pairs (measured side
 # by side on damped cloths: floats / fused = 0.26 at 13 springs, 0.69 at 31, 1.03 at 49).
 FLOAT_FORCES = 40
@@ -25,6 +26,9 @@ FLOAT_PARTICLES = 64
 NUMBA_SPRING_STEPS = 5e7
 # fused / numpy per step, side by side: 0.95 at 180 and 1,984 springs, 1.05 at 19,800, 1.20 at 199,080
 FUSED_MAX_SPRINGS = 5000
+# lattice / numpy per step, side by side: LATTICE_NOTE; it needs most springs in bands
+LATTICE_MIN_SPRINGS = 1000
+LATTICE_MIN_SHARE = 0.9
 EXPLICIT = ("explicit-euler", "symplectic-euler")
 
 
@@ -70,6 +74,11 @@ def choose(scene, integrator: str, steps: int, components, scripted: bool, reque
             return "floats"
         if numba_available() and springs * steps >= NUMBA_SPRING_STEPS:
             return "numba"
+        if springs >= LATTICE_MIN_SPRINGS:
+            from massspring.reference.engines.lattice import banded_share
+
+            if banded_share(table, scene.num_particles) >= LATTICE_MIN_SHARE:
+                return "lattice"
         return "fused" if springs <= FUSED_MAX_SPRINGS else "numpy"
     if reason is not None:
         raise EngineError(f"{scene.spec.path}: --engine {requested} cannot run this: {reason}")
@@ -90,6 +99,8 @@ def stepper_for(name: str, scene, integrator: str, reference_integrator):
         from massspring.reference.engines.floats import FloatStepper as cls
     elif name == "fused":
         from massspring.reference.engines.fused import FusedStepper as cls
+    elif name == "lattice":
+        from massspring.reference.engines.lattice import LatticeStepper as cls
     else:
         from massspring.reference.engines.compiled import CompiledStepper as cls
     return cls(scene, table, integrator, reference_integrator)

@@ -23,7 +23,7 @@ from ._helpers import ASSETS, MemoryWriter, scene_of, particle
 
 EVERY_SCENE = sorted(ASSETS.rglob("*.xml"))
 IDS = [str(p.relative_to(ASSETS)) for p in EVERY_SCENE]
-ENGINES = ["floats", "fused"] + (["numba"] if numba_available() else [])
+ENGINES = ["floats", "fused", "lattice"] + (["numba"] if numba_available() else [])
 MAX_STEPS = 1500  # enough to pass every scene's interesting part (and the blow-ups); keeps the file fast
 # one step from the same state: per-particle residual, relative to the state's size (1 ulp is 2.2e-16)
 STEP_TOLERANCE = 1e-13
@@ -139,6 +139,66 @@ def test_auto_picks_floats_for_sun_earth_and_a_batch_engine_for_a_cloth():
     assert choose(chain, "symplectic-euler", 10, REFERENCE, False) == "fused"
     if numba_available():
         assert choose(chain, "symplectic-euler", 10**9, REFERENCE, False) == "numba"
+
+
+def grid_cloth(n: int, holes=()):
+    """n x n unit-mass particles 0.1 apart, springs along rows (offset 1) and columns (offset n),
+    except those starting at a particle in ``holes``; the top corners fixed, gravity and drag."""
+    lines = [particle(px=0.1 * (p % n), py=-0.1 * (p // n), vx=0.01 * (p % 3), fixed=int(p in (0, n - 1)))
+             for p in range(n * n)]
+    edges = [(p, p + 1) for p in range(n * n) if p % n != n - 1] + [(p, p + n) for p in range(n * n - n)]
+    edges = [e for e in edges if e[0] not in holes]
+    lines += [f'<edge i="{i}" j="{j}"/>' for i, j in edges]
+    lines += [f'<springforce edge="{e}" k="100" l0="0.1" b="0.1"/>' for e in range(len(edges))]
+    lines += ['<simplegravity fx="0" fy="-9.81"/>', '<dragdamping b="0.1"/>']
+    return scene_of(*lines, integrator="symplectic-euler", dt=0.001)
+
+
+def test_lattice_bands_of_a_grid_cloth():
+    from massspring.reference.engines.lattice import bands_of
+
+    scene, _ = grid_cloth(6)  # 30 springs along rows, 30 along columns
+    bands, rest = bands_of(force_table(scene), 36)
+    assert [b.offset for b in bands] == [1, 6] and len(rest) == 0
+    # offset 1 spans positions 0..34; a row's last particle (5, 11, ..., 29) starts no spring
+    assert bands[0].holes.tolist() == [5, 11, 17, 23, 29]
+    assert bands[1].holes.tolist() == []
+
+
+def test_lattice_leaves_irregular_springs_to_the_reference():
+    from massspring.reference.engines.lattice import bands_of, banded_share
+
+    lines = [particle(px=0.1 * p) for p in range(10)]
+    lines += ['<edge i="0" j="7"/>', '<edge i="2" j="3"/>', '<edge i="3" j="2"/>']  # offsets 7, 1, 1
+    lines += [f'<springforce edge="{e}" k="1" l0="0.1"/>' for e in range(3)]
+    scene, _ = scene_of(*lines)
+    bands, rest = bands_of(force_table(scene), 10)
+    assert bands == [] and rest.tolist() == [0, 1, 2]  # 1 of 3 positions, 2 of 9: neither fills half
+    assert banded_share(force_table(scene), 10) == 0.0
+
+
+def test_lattice_steps_a_cloth_with_holes_like_numpy():
+    # springs missing inside the mesh are holes: pushes zeroed, the rest as the reference
+    scene, integrator = grid_cloth(8, holes=(9, 20, 33))
+    x0, v0 = scene.x.copy(), scene.v.copy()
+    for _ in range(50):
+        integrator.step(scene, 0.001)
+    expected_x, expected_v = scene.x.copy(), scene.v.copy()
+    scene.x[:], scene.v[:] = x0, v0
+    stepper = stepper_for("lattice", scene, "symplectic-euler", integrator)
+    assert len(stepper._bands) == 2
+    for _ in range(50):
+        stepper.step(scene, 0.001)
+    assert residual(scene.x, expected_x) <= STEP_TOLERANCE * 50
+    assert residual(scene.v, expected_v) <= STEP_TOLERANCE * 50
+
+
+def test_auto_picks_lattice_for_a_large_grid_cloth(monkeypatch):
+    from massspring.reference.engines import select
+
+    monkeypatch.setattr(select, "numba_available", lambda: False)
+    scene, _ = grid_cloth(24)  # 1,104 springs, all in two bands
+    assert choose(scene, "symplectic-euler", 1000, REFERENCE, False) == "lattice"
 
 
 def test_without_numba_nothing_changes(monkeypatch):

@@ -1,0 +1,120 @@
+"""The lattice engine: springs of a regular mesh evaluated with slices instead of gathers.
+
+In a cloth, most springs join particle p to particle p + o for a few offsets o (1 along a row,
+the row length across rows). For such an offset, x_p - x_(p+o) for every p at once is one
+subtraction of two shifted slices of the state, and adding each push to both ends is two
+shifted in-place additions: no gather (``take``) and no scatter (``bincount``), which are
+two thirds of the numpy path's cloth step. A *band* is an offset used by at least half of the
+positions p it could have: the positions without a spring (a row's end) are holes, evaluated
+at a harmless length and their pushes zeroed. Springs in no band (an irregular part, a spring
+of zero rest length, a repeated pair) keep the reference's own SpringForce.
+
+Each push is the reference's formula, but the sums per state entry are taken in another order
+(band by band), so results agree with the numpy path to rounding, not bit for bit.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from massspring.reference.engines.fused import FusedStepper
+from massspring.reference.engines.table import ForceTable
+from massspring.reference.solution.spring_force import SpringForce
+
+MIN_FILL = 0.5  # a band's springs per position it spans (the rest is holes, computed for nothing)
+
+
+class Band:
+    """The springs joining particles p and p + ``offset``, as arrays over every such p.
+
+    Works on the x and y parts of the state as separate strided views: numpy's loops over an
+    (M, 2) array with an inner axis of length 2 (``einsum``, broadcasting ``c[:, None]``) cost
+    several times more than two passes over M entries."""
+
+    def __init__(self, offset: int, lows: np.ndarray, k, k_l0, b, positions: int):
+        self.offset = offset
+        self.k, self.k_l0, self.b = (np.zeros(positions) for _ in range(3))
+        self.k[lows], self.k_l0[lows], self.b[lows] = k, k_l0, b
+        hole = np.ones(positions, dtype=bool)
+        hole[lows] = False
+        self.holes = np.flatnonzero(hole)
+        self.damped = bool(np.any(b != 0))
+        self.dx, self.dy, self.l, self.c, self.t, self.w = (np.empty(positions) for _ in range(6))
+
+    def add_gradient(self, x: np.ndarray, v: np.ndarray, grad: np.ndarray) -> None:
+        o, dx, dy, l, c, t = self.offset, self.dx, self.dy, self.l, self.c, self.t
+        for part, d in ((0, dx), (1, dy)):
+            xs = x[part::2]
+            np.subtract(xs[:-o], xs[o:], out=d)
+        np.multiply(dx, dx, out=l)
+        np.multiply(dy, dy, out=t)
+        l += t
+        np.sqrt(l, out=l)
+        l[self.holes] = 1.0  # no spring here: any finite length will do, its k, k l0 and b are 0
+        np.divide(self.k_l0, l, out=c)
+        np.subtract(self.k, c, out=c)  # k (l - l0) / l, as SpringForce
+        if self.damped:
+            w = self.w
+            vs = v[0::2]
+            np.subtract(vs[:-o], vs[o:], out=w)
+            power = np.multiply(dx, w, out=t)
+            vs = v[1::2]
+            np.subtract(vs[:-o], vs[o:], out=w)
+            w *= dy
+            power += w
+            power *= self.b
+            l *= l
+            power /= l
+            c += power
+        for part, d in ((0, dx), (1, dy)):
+            d *= c
+            d[self.holes] = 0.0  # 0 * inf is NaN where a hole's particles have run away
+            gs = grad[part::2]
+            gs[:-o] += d
+            gs[o:] -= d
+
+
+def bands_of(table: ForceTable, particles: int) -> tuple[list[Band], np.ndarray]:
+    """The scene's bands and the indices of the springs in none."""
+    ends = table.spring_ends
+    low, offset = ends.min(axis=1), np.abs(ends[:, 1] - ends[:, 0])
+    offsets, counts = np.unique(offset, return_counts=True)
+    banded = np.zeros(len(ends), dtype=bool)
+    bands = []
+    for o, count in zip(offsets.tolist(), counts.tolist()):
+        if count < MIN_FILL * (particles - o):  # (no spring joins a particle to itself: o > 0)
+            continue
+        members = np.flatnonzero((offset == o) & (table.l0 != 0))
+        _, first = np.unique(low[members], return_index=True)  # a repeated pair stays with SpringForce
+        members = members[first]
+        if len(members) < MIN_FILL * (particles - o):
+            continue
+        bands.append(Band(o, low[members], table.k[members], table.k_l0[members], table.b[members], particles - o))
+        banded[members] = True
+    return bands, np.flatnonzero(~banded)
+
+
+def banded_share(table: ForceTable, particles: int) -> float:
+    """The share of the scene's springs a lattice engine would evaluate in bands."""
+    if table.springs == 0:
+        return 0.0
+    bands, rest = bands_of(table, particles)
+    return 1.0 - len(rest) / table.springs
+
+
+class LatticeStepper(FusedStepper):
+    """The fused engine's step (cached m g, preallocated buffers) with the springs in bands."""
+    name = "lattice"
+
+    def _build_springs(self, scene, table: ForceTable) -> None:
+        self._bands, rest = bands_of(table, len(scene.x) // 2)
+        self._rest = (SpringForce(table.spring_ends[rest], table.k[rest], table.l0[rest], table.b[rest])
+                      if len(rest) else None)
+
+    def _springs(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        grad = np.zeros(self._n2)
+        with np.errstate(invalid="ignore", divide="ignore"):  # as numpy: inf or NaN, reported as a blow-up
+            for band in self._bands:
+                band.add_gradient(x, v, grad)
+        if self._rest is not None:
+            self._rest.add_gradient(x, v, self._m, grad)
+        return grad
