@@ -20,15 +20,18 @@ ENGINES = ("auto", "numpy", "floats", "fused", "lattice", "numba")
 FLOAT_FORCES = 40
 FLOAT_PARTICLES = 64
 # numba costs about 1 s more start-up than numpy (importing it and loading its disk cache) and
-# takes about a third of its time per step; on the 19,800-spring cloth, whole processes at 1000
-# and 5000 steps put the break-even at 2,500-2,800 steps, 5e7-5.6e7 spring-steps (measured on
-# quiet machines by benchmarks/engine_speed.py, which prints it).
+# takes about a third of numpy's time per step and half of lattice's. On the 19,800-spring cloth,
+# whole processes at 1000 and 5000 steps put its break-even at 2,500-2,800 steps against numpy
+# and fused (5e7 spring-steps), 5,800 against lattice (1.1e8); benchmarks/engine_speed.py
+# prints both, measured side by side on a quiet machine.
 NUMBA_SPRING_STEPS = 5e7
-# fused / numpy per step, side by side: 0.95 at 180 and 1,984 springs, 1.05 at 19,800, 1.20 at 199,080
+NUMBA_OVER_LATTICE = 1.1e8
+# fused / numpy per step, side by side: 0.92 at 180 and 1,984 springs, 1.05-1.09 at 19,800, 1.05-1.20 at 199,080
 FUSED_MAX_SPRINGS = 5000
-# lattice / numpy per step, side by side: LATTICE_NOTE; it needs most springs in bands
+# lattice / numpy per step: 0.95 at 1,984 springs, 0.64 at 19,800, 0.53 at 199,080 (grid cloths);
+# below about 1,000 springs its two passes per band cost more calls than they save
 LATTICE_MIN_SPRINGS = 1000
-LATTICE_MIN_SHARE = 0.9
+LATTICE_MIN_SHARE = 0.9  # of the springs in bands; the rest goes through SpringForce's gather
 EXPLICIT = ("explicit-euler", "symplectic-euler")
 
 
@@ -66,19 +69,18 @@ def choose(scene, integrator: str, steps: int, components, scripted: bool, reque
     if requested == "auto":
         if reason is not None:
             return "numpy"
+        from massspring.reference.engines.lattice import banded_share
         from massspring.reference.engines.table import force_table
 
         table = force_table(scene)
         springs, forces = table.springs, table.springs + table.pairs
         if forces <= FLOAT_FORCES and scene.num_particles <= FLOAT_PARTICLES:
             return "floats"
-        if numba_available() and springs * steps >= NUMBA_SPRING_STEPS:
+        lattice = springs >= LATTICE_MIN_SPRINGS and banded_share(table, scene.num_particles) >= LATTICE_MIN_SHARE
+        if numba_available() and springs * steps >= (NUMBA_OVER_LATTICE if lattice else NUMBA_SPRING_STEPS):
             return "numba"
-        if springs >= LATTICE_MIN_SPRINGS:
-            from massspring.reference.engines.lattice import banded_share
-
-            if banded_share(table, scene.num_particles) >= LATTICE_MIN_SHARE:
-                return "lattice"
+        if lattice:
+            return "lattice"
         return "fused" if springs <= FUSED_MAX_SPRINGS else "numpy"
     if reason is not None:
         raise EngineError(f"{scene.spec.path}: --engine {requested} cannot run this: {reason}")

@@ -199,6 +199,9 @@ def test_auto_picks_lattice_for_a_large_grid_cloth(monkeypatch):
     monkeypatch.setattr(select, "numba_available", lambda: False)
     scene, _ = grid_cloth(24)  # 1,104 springs, all in two bands
     assert choose(scene, "symplectic-euler", 1000, REFERENCE, False) == "lattice"
+    monkeypatch.setattr(select, "numba_available", lambda: True)  # numba only where it repays its start-up
+    assert choose(scene, "symplectic-euler", 90_000, REFERENCE, False) == "lattice"  # 9.9e7 < 1.1e8 spring-steps
+    assert choose(scene, "symplectic-euler", 10**6, REFERENCE, False) == "numba"
 
 
 def test_without_numba_nothing_changes(monkeypatch):
