@@ -73,21 +73,28 @@ class Band:
             gs[o:] -= d
 
 
-def bands_of(table: ForceTable, particles: int) -> tuple[list[Band], np.ndarray]:
-    """The scene's bands and the indices of the springs in none."""
+def band_members(table: ForceTable, particles: int) -> list[tuple[int, np.ndarray]]:
+    """(offset, indices of its springs) for every offset that makes a band."""
     ends = table.spring_ends
     low, offset = ends.min(axis=1), np.abs(ends[:, 1] - ends[:, 0])
     offsets, counts = np.unique(offset, return_counts=True)
-    banded = np.zeros(len(ends), dtype=bool)
-    bands = []
+    found = []
     for o, count in zip(offsets.tolist(), counts.tolist()):
         if count < MIN_FILL * (particles - o):  # (no spring joins a particle to itself: o > 0)
             continue
         members = np.flatnonzero((offset == o) & (table.l0 != 0))
         _, first = np.unique(low[members], return_index=True)  # a repeated pair stays with SpringForce
-        members = members[first]
-        if len(members) < MIN_FILL * (particles - o):
-            continue
+        if len(first) >= MIN_FILL * (particles - o):
+            found.append((o, members[first]))
+    return found
+
+
+def bands_of(table: ForceTable, particles: int) -> tuple[list[Band], np.ndarray]:
+    """The scene's bands and the indices of the springs in none."""
+    low = table.spring_ends.min(axis=1)
+    banded = np.zeros(table.springs, dtype=bool)
+    bands = []
+    for o, members in band_members(table, particles):
         bands.append(Band(o, low[members], table.k[members], table.k_l0[members], table.b[members], particles - o))
         banded[members] = True
     return bands, np.flatnonzero(~banded)
@@ -97,8 +104,7 @@ def banded_share(table: ForceTable, particles: int) -> float:
     """The share of the scene's springs a lattice engine would evaluate in bands."""
     if table.springs == 0:
         return 0.0
-    bands, rest = bands_of(table, particles)
-    return 1.0 - len(rest) / table.springs
+    return sum(len(members) for _, members in band_members(table, particles)) / table.springs
 
 
 class LatticeStepper(FusedStepper):

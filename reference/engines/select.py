@@ -43,6 +43,12 @@ def numba_available() -> bool:
     return importlib.util.find_spec("numba") is not None
 
 
+def _mostly_banded(table, particles: int) -> bool:
+    from massspring.reference.engines.lattice import banded_share
+
+    return banded_share(table, particles) >= LATTICE_MIN_SHARE
+
+
 def why_not(scene, integrator: str, components, scripted: bool) -> str | None:
     """Why only the numpy path can run this, or None if every engine can."""
     from massspring.reference.components import REFERENCE
@@ -69,14 +75,13 @@ def choose(scene, integrator: str, steps: int, components, scripted: bool, reque
     if requested == "auto":
         if reason is not None:
             return "numpy"
-        from massspring.reference.engines.lattice import banded_share
         from massspring.reference.engines.table import force_table
 
         table = force_table(scene)
         springs, forces = table.springs, table.springs + table.pairs
         if forces <= FLOAT_FORCES and scene.num_particles <= FLOAT_PARTICLES:
             return "floats"
-        lattice = springs >= LATTICE_MIN_SPRINGS and banded_share(table, scene.num_particles) >= LATTICE_MIN_SHARE
+        lattice = springs >= LATTICE_MIN_SPRINGS and _mostly_banded(table, scene.num_particles)
         if numba_available() and springs * steps >= (NUMBA_OVER_LATTICE if lattice else NUMBA_SPRING_STEPS):
             return "numba"
         if lattice:
