@@ -26,9 +26,11 @@ MIN_FILL = 0.5  # a band's springs per position it spans (the rest is holes, com
 class Band:
     """The springs joining particles p and p + ``offset``, as arrays over every such p.
 
-    Works on the x and y parts of the state as separate strided views: numpy's loops over an
-    (M, 2) array with an inner axis of length 2 (``einsum``, broadcasting ``c[:, None]``) cost
-    several times more than two passes over M entries."""
+    x_p - x_(p+o) for every p, in the state's own interleaved (x, y) order, is one contiguous
+    subtraction of shifted slices; so are adding the pushes back. Only the sums over a spring's
+    two coordinates and the scaling by its coefficient go through strided views: numpy's loops
+    over an (M, 2) array with an inner axis of length 2 (``einsum``, broadcasting ``c[:, None]``)
+    cost several times more than two strided passes over M entries."""
 
     def __init__(self, offset: int, lows: np.ndarray, k, k_l0, b, positions: int):
         self.offset = offset
@@ -37,40 +39,33 @@ class Band:
         hole = np.ones(positions, dtype=bool)
         hole[lows] = False
         self.holes = np.flatnonzero(hole)
+        self.hole_entries = np.stack([2 * self.holes, 2 * self.holes + 1], 1).ravel()
         self.damped = bool(np.any(b != 0))
-        self.dx, self.dy, self.l, self.c, self.t, self.w = (np.empty(positions) for _ in range(6))
+        self.d, self.s = np.empty(2 * positions), np.empty(2 * positions)  # (x, y) per position
+        self.l, self.c, self.t = (np.empty(positions) for _ in range(3))
 
     def add_gradient(self, x: np.ndarray, v: np.ndarray, grad: np.ndarray) -> None:
-        o, dx, dy, l, c, t = self.offset, self.dx, self.dy, self.l, self.c, self.t
-        for part, d in ((0, dx), (1, dy)):
-            xs = x[part::2]
-            np.subtract(xs[:-o], xs[o:], out=d)
-        np.multiply(dx, dx, out=l)
-        np.multiply(dy, dy, out=t)
-        l += t
+        o2, d, s, l, c, t = 2 * self.offset, self.d, self.s, self.l, self.c, self.t
+        np.subtract(x[:-o2], x[o2:], out=d)
+        np.multiply(d, d, out=s)
+        np.add(s[0::2], s[1::2], out=l)  # dx dx + dy dy
         np.sqrt(l, out=l)
         l[self.holes] = 1.0  # no spring here: any finite length will do, its k, k l0 and b are 0
         np.divide(self.k_l0, l, out=c)
         np.subtract(self.k, c, out=c)  # k (l - l0) / l, as SpringForce
         if self.damped:
-            w = self.w
-            vs = v[0::2]
-            np.subtract(vs[:-o], vs[o:], out=w)
-            power = np.multiply(dx, w, out=t)
-            vs = v[1::2]
-            np.subtract(vs[:-o], vs[o:], out=w)
-            w *= dy
-            power += w
+            np.subtract(v[:-o2], v[o2:], out=s)
+            s *= d
+            power = np.add(s[0::2], s[1::2], out=t)  # dx vx + dy vy
             power *= self.b
             l *= l
             power /= l
             c += power
-        for part, d in ((0, dx), (1, dy)):
-            d *= c
-            d[self.holes] = 0.0  # 0 * inf is NaN where a hole's particles have run away
-            gs = grad[part::2]
-            gs[:-o] += d
-            gs[o:] -= d
+        d[0::2] *= c
+        d[1::2] *= c
+        d[self.hole_entries] = 0.0  # 0 * inf is NaN where a hole's particles have run away
+        grad[:-o2] += d
+        grad[o2:] -= d
 
 
 def band_members(table: ForceTable, particles: int) -> list[tuple[int, np.ndarray]]:
