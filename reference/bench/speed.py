@@ -13,7 +13,8 @@ other work hits every path alike, and reported as medians:
    peak memory (tracemalloc) of building the scene and its engine and taking a few steps;
 2. whole ``massspring simulate`` processes for the 100 x 100 cloth at 1000 and 5000 steps and
    for sun-earth, per engine: wall time, peak RSS, ratio to numpy and implied ratio to C++
-   (C++ = 0.52 x numpy's process at 1000 steps, 0.55 x at 5000); numba's break-even;
+   (C++ = 0.52 x numpy's process at 1000 steps, 0.55 x at 5000); each engine's fixed cost and
+   cost per step, and numba's break-even;
 3. start-up: the interpreter, ``import numpy``, ``import numba``, the command line's imports,
    and parsing the 2.3 MB cloth scene.
 
@@ -34,7 +35,7 @@ SIZES = {"sun-earth": None, "10": (2, 5), "100": (10, 10), "1,024": (32, 32), "1
          "99,856": (316, 316)}
 QUICK_SIZES = ("sun-earth", "10", "100", "1,024", "10,000")
 FLOATS_MAX_PARTICLES = 100  # above this plain floats are many times slower than numpy: not timed
-ENGINE_ORDER = ("numpy", "floats", "fused", "lattice", "numba")
+ENGINE_ORDER = ("numpy", "floats", "fused", "lattice", "numba", "native")
 
 
 def add_parser(sub) -> None:
@@ -51,9 +52,10 @@ def add_parser(sub) -> None:
 
 
 def engines_here() -> list[str]:
-    from massspring.reference.engines.select import numba_available
+    from massspring.reference.engines.select import native_available, numba_available
 
-    return [e for e in ENGINE_ORDER if e != "numba" or numba_available()]
+    built = {"numba": numba_available(), "native": native_available()}
+    return [e for e in ENGINE_ORDER if built.get(e, True)]
 
 
 def scene_spec(size: str):
@@ -216,7 +218,7 @@ def section_process(rounds: int) -> None:
     print("  (x C++ from FOSSSIM.md: the C++ tool's process is 0.52 x numpy's at 1000 steps, 0.55 x at 5000; "
           "sun-earth: C++ 0.019 s)")
     fixed = {}
-    for engine in ("fused", "lattice", "numba"):
+    for engine in ("fused", "lattice", "numba", "native"):
         if engine not in engines:
             continue
         t1 = median[next(n for n, j in enumerate(jobs) if j[2] == engine and j[3] == 1000)]

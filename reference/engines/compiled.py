@@ -1,23 +1,17 @@
-"""The compiled engine (the optional ``[fast]`` extra): whole steps in one numba loop.
+"""The numba engine (the optional ``[fast]`` extra): loop.py's whole steps compiled by numba.
 
-A step is three passes: the gradient starts as minus simple gravity's m (fx, fy); one pass
-over the springs (and gravitational pairs) computes each push in registers and adds it to both
-ends at once; one over the state entries adds drag and integrates. Sums round in another order
-than the numpy path's (which adds every i-side push before any j-side one), so results agree
-with it to rounding, far below the oracle's 1e-10. The functions are compiled on first use and
-cached on disk (``cache=True``), so only the first run on a machine pays the compilation;
-every run pays importing numba and loading the cache, which ``select`` weighs against the
-run's length.
+The functions are compiled on first use and cached on disk (``cache=True``), so only the first
+run on a machine pays the compilation; every run pays importing numba and loading the cache,
+which ``select`` weighs against the run's length. native.py runs the same loop, statement for
+statement, built at install instead.
 """
 from __future__ import annotations
 
 import math
 
-import numpy as np
 from numba import njit
 
-from massspring.reference.engines.floats import HYPOT_PAIRS
-from massspring.reference.engines.table import ForceTable
+from massspring.reference.engines.loop import LoopStepper
 
 
 @njit(cache=True, error_model="numpy")  # x / 0 gives inf or NaN, as numpy, not an exception
@@ -67,23 +61,6 @@ def _advance(x, v, steps, dt, symplectic, inverse_mass, free, springs, k, k_l0, 
                 v[a] += g * inverse_mass[a] * -dt
 
 
-class CompiledStepper:
+class CompiledStepper(LoopStepper):
     name = "numba"
-
-    def __init__(self, scene, table: ForceTable, integrator: str, fallback):
-        n2 = len(scene.x)
-        free = np.ones(n2, dtype=np.bool_)
-        free[scene.fixed_dofs] = False
-        s, p = table.springs, table.pairs
-        gravity = np.sum(table.gravity, axis=0) if table.gravity else np.zeros(n2)
-        self._args = (integrator == "symplectic-euler", scene.inverse_mass, free,
-                      table.spring_ends.astype(np.int64), table.k, table.k_l0, table.b,
-                      table.l0 == 0, table.damped, s <= HYPOT_PAIRS,
-                      table.pair_ends.astype(np.int64), table.gmm, p <= HYPOT_PAIRS,
-                      np.ascontiguousarray(gravity, dtype=np.float64), float(sum(table.drag)), np.empty(n2))
-
-    def step(self, scene, dt: float) -> None:
-        self.advance(scene, dt, 1)
-
-    def advance(self, scene, dt: float, count: int) -> None:
-        _advance(scene.x, scene.v, count, float(dt), *self._args)
+    kernel = staticmethod(_advance)

@@ -2,9 +2,10 @@
 
 ``choose`` names the engine for a run: ``numpy`` unless the run qualifies for another (every
 force and the integrator are the reference's own classes, explicit or symplectic Euler, no
-scene script); then ``floats`` for tiny scenes, ``numba`` for runs long enough to repay
-importing it (when the ``[fast]`` extra is installed), ``lattice`` for large scenes whose springs
-are mostly a regular mesh, ``fused`` for other mid-sized scenes and ``numpy`` above (where
+scene script); then ``floats`` for tiny scenes, ``native`` for every larger one (when the
+install built it), else ``numba`` for runs long enough to repay importing it (when the
+``[fast]`` extra is installed), ``lattice`` for large scenes whose springs are mostly a regular
+mesh, ``fused`` for other mid-sized scenes and ``numpy`` above (where
 fused's strided complex views cost more memory traffic than they save). The thresholds
 are measured by ``benchmarks/engine_speed.py`` (README, "Performance").
 """
@@ -14,7 +15,7 @@ import importlib.util
 
 from massspring.reference.scene_file import SceneError
 
-ENGINES = ("auto", "numpy", "floats", "fused", "lattice", "numba")
+ENGINES = ("auto", "numpy", "floats", "fused", "lattice", "numba", "native")
 # Plain floats beat numpy's per-call overhead up to about 45 springs and pairs (measured side
 # by side on damped cloths: floats / fused = 0.26 at 13 springs, 0.69 at 31, 1.03 at 49).
 FLOAT_FORCES = 40
@@ -41,6 +42,12 @@ class EngineError(SceneError):
 
 def numba_available() -> bool:
     return importlib.util.find_spec("numba") is not None
+
+
+def native_available() -> bool:
+    from massspring.reference.engines.native import native_available
+
+    return native_available()
 
 
 def _mostly_banded(table, particles: int) -> bool:
@@ -81,6 +88,8 @@ def choose(scene, integrator: str, steps: int, components, scripted: bool, reque
         springs, forces = table.springs, table.springs + table.pairs
         if forces <= FLOAT_FORCES and scene.num_particles <= FLOAT_PARTICLES:
             return "floats"
+        if native_available():
+            return "native"
         lattice = springs >= LATTICE_MIN_SPRINGS and _mostly_banded(table, scene.num_particles)
         if numba_available() and springs * steps >= (NUMBA_OVER_LATTICE if lattice else NUMBA_SPRING_STEPS):
             return "numba"
@@ -91,6 +100,9 @@ def choose(scene, integrator: str, steps: int, components, scripted: bool, reque
         raise EngineError(f"{scene.spec.path}: --engine {requested} cannot run this: {reason}")
     if requested == "numba" and not numba_available():
         raise EngineError("--engine numba needs numba: pip install 'massspring[fast]'")
+    if requested == "native" and not native_available():
+        raise EngineError("--engine native is not built in this install (it needs a C compiler when "
+                          "massspring is installed): install one (e.g. apt-get install gcc) and pip install massspring again")
     return requested
 
 
@@ -108,6 +120,8 @@ def stepper_for(name: str, scene, integrator: str, reference_integrator):
         from massspring.reference.engines.fused import FusedStepper as cls
     elif name == "lattice":
         from massspring.reference.engines.lattice import LatticeStepper as cls
+    elif name == "native":
+        from massspring.reference.engines.native import NativeStepper as cls
     else:
         from massspring.reference.engines.compiled import CompiledStepper as cls
     return cls(scene, table, integrator, reference_integrator)

@@ -7,12 +7,14 @@ over the whole run. A run that blows up on numpy must blow up with the same mess
 """
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import pytest
 
 from massspring.reference.components import REFERENCE, build_scene
 from massspring.reference.engines import EngineError, choose, stepper_for
-from massspring.reference.engines.select import numba_available
+from massspring.reference.engines.select import native_available, numba_available
 from massspring.reference.engines.table import force_table
 from massspring.reference.scene_file import load_scene
 from massspring.reference.simulation import (RunSettings, SimulationBlowUp, make_integrator, settings_for,
@@ -23,7 +25,8 @@ from ._helpers import ASSETS, MemoryWriter, scene_of, particle
 
 EVERY_SCENE = sorted(ASSETS.rglob("*.xml"))
 IDS = [str(p.relative_to(ASSETS)) for p in EVERY_SCENE]
-ENGINES = ["floats", "fused", "lattice"] + (["numba"] if numba_available() else [])
+ENGINES = (["floats", "fused", "lattice"] + (["numba"] if numba_available() else [])
+           + (["native"] if native_available() else []))
 MAX_STEPS = 1500  # enough to pass every scene's interesting part (and the blow-ups); keeps the file fast
 # one step from the same state: per-particle residual, relative to the state's size (1 ulp is 2.2e-16)
 STEP_TOLERANCE = 1e-13
@@ -129,7 +132,10 @@ def test_implicit_integrators_stay_on_numpy():
         assert auto_run.energy_end == numpy_run.energy_end
 
 
-def test_auto_picks_floats_for_sun_earth_and_a_batch_engine_for_a_cloth():
+def test_auto_picks_floats_for_sun_earth_and_a_batch_engine_for_a_cloth(monkeypatch):
+    from massspring.reference.engines import select
+
+    monkeypatch.setattr(select, "native_available", lambda: False)
     sun_earth = build_scene(load_scene(ASSETS / "GravityTests" / "test00symplectic.xml"))
     assert choose(sun_earth, "symplectic-euler", 4000, REFERENCE, False) == "floats"
     lines = [particle(px=0.1 * c) for c in range(60)]
@@ -196,6 +202,7 @@ def test_lattice_steps_a_cloth_with_holes_like_numpy():
 def test_auto_picks_lattice_for_a_large_grid_cloth(monkeypatch):
     from massspring.reference.engines import select
 
+    monkeypatch.setattr(select, "native_available", lambda: False)
     monkeypatch.setattr(select, "numba_available", lambda: False)
     scene, _ = grid_cloth(24)  # 1,104 springs, all in two bands
     assert choose(scene, "symplectic-euler", 1000, REFERENCE, False) == "lattice"
@@ -207,6 +214,7 @@ def test_auto_picks_lattice_for_a_large_grid_cloth(monkeypatch):
 def test_without_numba_nothing_changes(monkeypatch):
     from massspring.reference.engines import select
 
+    monkeypatch.setattr(select, "native_available", lambda: False)
     monkeypatch.setattr(select, "numba_available", lambda: False)
     lines = [particle(px=0.1 * c) for c in range(60)]
     lines += [f'<edge i="{c}" j="{c + 1}"/>' for c in range(59)]
@@ -266,3 +274,41 @@ def test_an_engine_that_cannot_run_the_scene_is_a_one_line_error(capsys):
     assert status == 2
     lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: ") and "script" in lines[0] and "numpy" in lines[0]
+
+
+def test_auto_picks_native_for_all_but_tiny_scenes_where_it_is_built(monkeypatch):
+    from massspring.reference.engines import select
+
+    monkeypatch.setattr(select, "native_available", lambda: True)  # it costs nothing to start
+    sun_earth = build_scene(load_scene(ASSETS / "GravityTests" / "test00symplectic.xml"))
+    assert choose(sun_earth, "symplectic-euler", 4000, REFERENCE, False) == "floats"
+    scene, _ = grid_cloth(24)
+    assert choose(scene, "symplectic-euler", 10, REFERENCE, False) == "native"
+    assert choose(scene, "symplectic-euler", 10**6, REFERENCE, False) == "native"
+    assert choose(scene, "linearized-implicit-euler", 10, REFERENCE, False) == "numpy"
+
+
+def test_native_unbuilt_says_how_to_get_it(monkeypatch):
+    from massspring.reference.engines import select
+
+    monkeypatch.setattr(select, "native_available", lambda: False)
+    scene, _ = grid_cloth(4)
+    with pytest.raises(EngineError, match="C compiler"):
+        choose(scene, "symplectic-euler", 10, REFERENCE, False, "native")
+    assert choose(scene, "symplectic-euler", 10, REFERENCE, False) in ("floats", "fused")
+
+
+@pytest.mark.skipif(not os.environ.get("MASSSPRING_REQUIRE_NATIVE"), reason="only where the install must build it")
+def test_the_install_built_the_native_engine():
+    assert native_available(), "the native engine did not build: is a C compiler installed?"
+
+
+@pytest.mark.skipif(not (native_available() and numba_available()), reason="needs both compiled engines")
+def test_native_and_numba_run_the_same_loop_bit_for_bit():
+    _, integrator = grid_cloth(8, holes=(9, 20))
+    runs = []
+    for name in ("native", "numba"):
+        copy, _ = grid_cloth(8, holes=(9, 20))
+        stepper_for(name, copy, "symplectic-euler", integrator).advance(copy, 0.001, 200)
+        runs.append((copy.x, copy.v))
+    assert np.array_equal(runs[0][0], runs[1][0]) and np.array_equal(runs[0][1], runs[1][1])
