@@ -79,6 +79,7 @@ class RunResult:
     energy_start: tuple[float, float, float]
     energy_end: tuple[float, float, float]
     warnings: list[str] = field(default_factory=list)  # the energy watch's (at most one)
+    engine: str = "numpy"  # the evaluation path that stepped it (reference.engines)
 
     @property
     def relative_energy_drift(self) -> float:
@@ -152,7 +153,7 @@ def run(scene: Scene, integrator, settings: RunSettings, writer=None, every: int
         energy_end = scene.energies()
     check(steps, energy_end)
     frames = 0 if writer is None else writer.written
-    return RunResult(steps, frames, wall, energy_start, energy_end, warnings)
+    return RunResult(steps, frames, wall, energy_start, energy_end, warnings, getattr(integrator, "name", "numpy"))
 
 
 def _loop(scene, step, steps, dt, hook, rng, writer, keep, record, check, progress) -> None:

@@ -20,6 +20,7 @@ def print_summary(spec, settings, scene, result, output=None, file=None) -> None
         ("particles", f"{spec.num_particles} ({int(spec.fixed.sum())} fixed)"),
         ("forces", force_counts(scene)),
         ("integrator", f"{settings.integrator}, dt = {settings.dt:g} s, {result.steps} steps ({settings.duration:g} s)"),
+        ("engine", result.engine + ("" if result.engine != "numpy" else " (the reference's own classes)")),
         ("wall time", f"{result.wall_time:.3f} s ({rate:,.0f} steps/s, {1e6 / rate if rate else 0:.1f} us/step)"),
         ("energy", f"total {e0:.6g} -> {e1:.6g} (relative drift {result.relative_energy_drift:.3g})"),
     ]
