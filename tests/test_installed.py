@@ -36,7 +36,7 @@ def installed(tmp_path_factory):
     """(python, bin folder, an empty working folder, scenes) of a fresh venv with the wheel installed."""
     root = tmp_path_factory.mktemp("installed")
     source = root / "source"  # build from a copy: nothing of the checkout can leak in through the cwd
-    shutil.copytree(REPO, source, ignore=shutil.ignore_patterns(".git", "build", "*.egg-info", "__pycache__", ".venv"))
+    shutil.copytree(REPO, source, ignore=shutil.ignore_patterns(".git", "build", "*.egg-info", "__pycache__", ".venv", "*.so", "_native.c"))
     python = fresh_venv(root / "venv", build_wheel(source, root / "wheels"))
     work = root / "empty"
     work.mkdir()
@@ -166,6 +166,20 @@ def test_simulate_render_plot_and_bench_run_without_the_checkout(installed, tmp_
     if importlib.util.find_spec("PIL"):
         done = run(installed, "render", scene, "-o", tmp_path / "still.png", "--frame", "0.5")
         assert done.returncode == 0 and (tmp_path / "still.png").stat().st_size > 0, done.stderr[-2000:]
+
+
+def test_a_cloth_runs_on_the_native_engine_the_install_built(installed, tmp_path):
+    from massspring.reference.cloth import cloth_xml
+
+    scene = tmp_path / "cloth.xml"
+    scene.write_text(cloth_xml(12, steps=20))  # 264 springs: above floats' size
+    done = run(installed, "simulate", scene, "--no-progress")
+    assert done.returncode == 0, done.stderr[-2000:]
+    engine = next(line.split()[1] for line in done.stdout.splitlines() if line.startswith("engine"))
+    if shutil.which("cc") or shutil.which("gcc"):  # pip install . compiled it
+        assert engine == "native", done.stdout
+    else:
+        assert engine in ("fused", "lattice"), done.stdout
 
 
 def test_the_pytest_plugin_is_found_through_its_entry_point(installed):

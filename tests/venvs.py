@@ -38,5 +38,10 @@ def build_wheel(project: Path, dest: Path) -> Path:
 
 
 def _isolation() -> list[str]:
-    """Build with this environment's setuptools where it has one (no download), else pip's isolated build."""
-    return ["--no-build-isolation"] if all(importlib.util.find_spec(m) for m in ("setuptools", "wheel")) else []
+    """Build with this environment's tools where it has pyproject's (no download), else pip's isolated build."""
+    from importlib.metadata import version
+
+    if not all(importlib.util.find_spec(m) for m in ("setuptools", "wheel", "Cython")):
+        return []
+    major, minor = (int(p) for p in version("setuptools").split(".")[:2])
+    return ["--no-build-isolation"] if (major, minor) >= (74, 1) else []
