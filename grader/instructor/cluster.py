@@ -12,7 +12,8 @@ as in local mode, so resume and ``--only`` behave the same.
 
 A task that raises is retried RETRIES times (dask ``retries=``); a task whose worker dies is
 rescheduled by the scheduler until its ``distributed.scheduler.allowed-failures`` (default 3)
-is used up. A task that still fails becomes a "crashed" row with an "internal grader error"
+is used up; a task the scheduler cancels (its shared reference data lost with a killed worker)
+is submitted again, RESUBMITS times, with the data shared again if it is gone. A task that still fails becomes a "crashed" row with an "internal grader error"
 reason, which the next run grades again; the batch goes on.
 
 Needs the optional extra ``cluster`` (``pip install ".[cluster]"``) here and on every worker.
@@ -27,6 +28,7 @@ import sys
 import tempfile
 import threading
 import uuid
+from concurrent.futures import CancelledError  # distributed's FutureCancelledError is one
 from pathlib import Path
 
 
@@ -38,6 +40,7 @@ from massspring.grader.status import ERROR, internal_reason
 from massspring.reference import package
 
 RETRIES = 2
+RESUBMITS = 2  # a task the scheduler cancelled (its shared data lost with a killed worker) is submitted again
 CONNECT_TIMEOUT = "10s"
 INSTALL_HINT = "--cluster needs dask and distributed: pip install \"massspring[cluster]\" (here and on every worker)"
 
@@ -138,14 +141,20 @@ def schedule(todo: list, runs: list, options, grading: str):
             raise ValueError("the cluster cannot grade this batch: " + "; ".join(problems)
                              + " (massspring cluster-check " + options.cluster + ")")
         from distributed import as_completed
-        [shared] = client.scatter([runs], broadcast=True, hash=False)  # once per worker, not per submission
+
+        def share():  # once per worker, not per submission
+            [future] = client.scatter([runs], broadcast=True, hash=False)
+            return future
+
+        shared = share()
         window = 2 * max(1, sum(client.nthreads().values()))  # submissions in flight (their bytes are in memory)
         tag = uuid.uuid4().hex[:8]
-        entries, pending = {}, iter(todo)
+        entries, resubmitted, pending = {}, {}, iter(todo)
 
         def submit(entry):
-            future = client.submit(grade_task, _pack(entry), shared, options, grading, key=f"grade-{tag}-{entry.id}",
-                                   retries=RETRIES, pure=False)
+            attempt = resubmitted.get(entry.id, 0)
+            future = client.submit(grade_task, _pack(entry), shared, options, grading, pure=False, retries=RETRIES,
+                                   key=f"grade-{tag}-{entry.id}" + (f"-again{attempt}" if attempt else ""))
             entries[future.key] = entry
             return future
 
@@ -154,6 +163,17 @@ def schedule(todo: list, runs: list, options, grading: str):
             entry = entries.pop(future.key)
             try:
                 result = future.result()
+            except CancelledError as exc:
+                # the scheduler dropped the task, e.g. with the shared reference data of a killed
+                # worker: share it again if it is gone and grade the submission again, a few times
+                future.release()
+                if resubmitted.get(entry.id, 0) < RESUBMITS:
+                    resubmitted[entry.id] = resubmitted.get(entry.id, 0) + 1
+                    if shared.status != "finished":
+                        shared = share()
+                    running.add(submit(entry))
+                    continue
+                row = gradebook.make_row(entry.id, {}, ERROR, internal_reason(exc), 0.0)
             except Exception as exc:  # retries used up, or its workers kept dying
                 row = gradebook.make_row(entry.id, {}, ERROR, internal_reason(exc), 0.0)
             else:

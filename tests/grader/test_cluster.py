@@ -131,3 +131,33 @@ def test_a_killed_worker_costs_only_a_retry(graded, tmp_path, cluster):
     assert process.returncode == 0, stderr[-3000:]
     book = read_book(out)
     assert without_seconds(book) == without_seconds(read_book(graded["root"] / "local"))  # complete, and no crashed row
+
+
+def test_a_task_the_scheduler_cancels_is_graded_again(graded, tmp_path, cluster):
+    """Cancel a grading task on the scheduler (as when its shared data is lost): it is submitted again."""
+    import subprocess
+    import sys
+    import time
+    from tests.grader.conftest import REPO
+
+    klass = tmp_path / "class"
+    klass.mkdir()
+    for name in CLASS:
+        add_corpus(name, klass, zipped=False)
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(out), "--scenes",
+           str(graded["scenes"]), "--cluster", graded["address"], "--no-progress"]
+    process = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    cancelled = None
+    with distributed.Client(graded["address"]) as client:
+        deadline = time.monotonic() + 60
+        while cancelled is None and time.monotonic() < deadline and process.poll() is None:
+            keys = [k for keys in client.processing().values() for k in keys if str(k).startswith("grade-")]
+            if keys:
+                client.cancel([distributed.Future(keys[0], client)], force=True)
+                cancelled = keys[0]
+            time.sleep(0.05)
+    stdout, stderr = process.communicate(timeout=240)
+    assert cancelled is not None, "no task was being graded"
+    assert process.returncode == 0, stderr[-3000:]
+    assert without_seconds(read_book(out)) == without_seconds(read_book(graded["root"] / "local"))
