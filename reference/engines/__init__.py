@@ -9,7 +9,8 @@ reference's classes:
 - ``fused``: numpy with preallocated buffers, cached m g and one ``bincount`` scatter
   (bit for bit the numpy engine's results);
 - ``lattice``: a regular mesh's springs as shifted slices of the state, no gather or scatter;
-- ``numba``: one compiled loop per step (the optional ``[fast]`` extra).
+- ``numba``: one compiled loop per step (the optional ``[fast]`` extra);
+- ``native``: the same loop as a C extension, built at install where a C compiler is.
 
 The choice is made once, when the run is built (``select.choose``); a scene with a student's
 class, a script or an implicit integrator always runs on ``numpy``.

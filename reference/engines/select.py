@@ -33,6 +33,9 @@ FUSED_MAX_SPRINGS = 5000
 # below about 1,000 springs its two passes per band cost more calls than they save
 LATTICE_MIN_SPRINGS = 1000
 LATTICE_MIN_SHARE = 0.9  # of the springs in bands; the rest goes through SpringForce's gather
+# native runs numba's loop at numba's speed with no start-up cost (loading one small library), so
+# where it is built it takes every scene above floats' size: 0.07 x numpy per step at 180 springs,
+# 0.25 at 1,984, 0.34 at 19,800.
 EXPLICIT = ("explicit-euler", "symplectic-euler")
 
 
