@@ -7,22 +7,10 @@ uses it for every scene too large for ``floats``.
 """
 from __future__ import annotations
 
-import importlib.util
-
+from massspring.reference.engines._native import advance
 from massspring.reference.engines.loop import LoopStepper
-
-MODULE = "massspring.reference.engines._native"
-
-
-def native_available() -> bool:
-    return importlib.util.find_spec(MODULE) is not None
 
 
 class NativeStepper(LoopStepper):
     name = "native"
-
-    def __init__(self, scene, table, integrator: str, fallback):
-        from massspring.reference.engines._native import advance
-
-        self.kernel = advance
-        super().__init__(scene, table, integrator, fallback)
+    kernel = staticmethod(advance)

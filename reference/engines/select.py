@@ -34,8 +34,8 @@ FUSED_MAX_SPRINGS = 5000
 LATTICE_MIN_SPRINGS = 1000
 LATTICE_MIN_SHARE = 0.9  # of the springs in bands; the rest goes through SpringForce's gather
 # native runs numba's loop at numba's speed with no start-up cost (loading one small library), so
-# where it is built it takes every scene above floats' size: 0.07 x numpy per step at 180 springs,
-# 0.25 at 1,984, 0.34 at 19,800.
+# where it is built it takes every scene above floats' size: 0.05-0.07 x numpy per step at 180
+# springs, 0.24-0.25 at 1,984, 0.30-0.34 at 19,800.
 EXPLICIT = ("explicit-euler", "symplectic-euler")
 
 
@@ -48,9 +48,8 @@ def numba_available() -> bool:
 
 
 def native_available() -> bool:
-    from massspring.reference.engines.native import native_available
-
-    return native_available()
+    """Whether the install built the native engine's extension (it needs a C compiler)."""
+    return importlib.util.find_spec("massspring.reference.engines._native") is not None
 
 
 def _mostly_banded(table, particles: int) -> bool:
