@@ -13,8 +13,9 @@ as in local mode, so resume and ``--only`` behave the same.
 A task that raises is retried RETRIES times (dask ``retries=``); a task whose worker dies is
 rescheduled by the scheduler until its ``distributed.scheduler.allowed-failures`` (default 3)
 is used up; a task the scheduler cancels (its shared reference data lost with a killed worker)
-is submitted again, RESUBMITS times, with the data shared again if it is gone. A task that still fails becomes a "crashed" row with an "internal grader error"
-reason, which the next run grades again; the batch goes on.
+is submitted again, RESUBMITS times, with the data shared again if it is gone. A task that
+still fails becomes a "crashed" row with an "internal grader error" reason, which the next run
+grades again; the batch goes on.
 
 Needs the optional extra ``cluster`` (``pip install ".[cluster]"``) here and on every worker.
 """
@@ -163,18 +164,16 @@ def schedule(todo: list, runs: list, options, grading: str):
             entry = entries.pop(future.key)
             try:
                 result = future.result()
-            except CancelledError as exc:
-                # the scheduler dropped the task, e.g. with the shared reference data of a killed
-                # worker: share it again if it is gone and grade the submission again, a few times
-                future.release()
-                if resubmitted.get(entry.id, 0) < RESUBMITS:
+            except Exception as exc:  # retries used up, its workers kept dying, or the scheduler dropped it
+                if isinstance(exc, CancelledError) and resubmitted.get(entry.id, 0) < RESUBMITS:
+                    # e.g. with the shared reference data of a killed worker: share it again if
+                    # it is gone and grade the submission again, a few times
+                    future.release()
                     resubmitted[entry.id] = resubmitted.get(entry.id, 0) + 1
                     if shared.status != "finished":
                         shared = share()
                     running.add(submit(entry))
                     continue
-                row = gradebook.make_row(entry.id, {}, ERROR, internal_reason(exc), 0.0)
-            except Exception as exc:  # retries used up, or its workers kept dying
                 row = gradebook.make_row(entry.id, {}, ERROR, internal_reason(exc), 0.0)
             else:
                 one_submission.write_outputs(options.outdir, entry.id, result["results"], result["feedback"])

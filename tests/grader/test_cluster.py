@@ -98,10 +98,10 @@ def test_an_incompatible_worker_is_reported():
     assert any("massspring" in p for p in _problems(here, {**here, "code": "0" * 12}))
 
 
-def test_a_killed_worker_costs_only_a_retry(graded, tmp_path, cluster):
-    """Kill one worker process while it grades: the batch still ends with the complete gradebook."""
-    import os
-    import signal
+def batch_disturbed(graded, tmp_path, disturb, zipped=()):
+    """Run a cluster batch of CLASS and call ``disturb(client, processing)`` (the scheduler's
+    grading tasks per worker) until it does something; (what it did, the gradebook, the batch's
+    exit status and stderr)."""
     import subprocess
     import sys
     import time
@@ -110,54 +110,51 @@ def test_a_killed_worker_costs_only_a_retry(graded, tmp_path, cluster):
     klass = tmp_path / "class"
     klass.mkdir()
     for name in CLASS:
-        add_corpus(name, klass, zipped=name == "drag_sign_flipped")
+        add_corpus(name, klass, zipped=name in zipped)
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(out), "--scenes",
            str(graded["scenes"]), "--cluster", graded["address"], "--no-progress"]
     process = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    killed = None
+    done = None
     with distributed.Client(graded["address"]) as client:
         deadline = time.monotonic() + 60
-        while killed is None and time.monotonic() < deadline and process.poll() is None:
-            busy = [w for w, keys in client.processing().items() if any(str(k).startswith("grade-") for k in keys)]
-            if busy:
-                pid = client.run(os.getpid, workers=busy[:1])[busy[0]]
-                time.sleep(0.5)  # into the submission, not its first line
-                os.kill(pid, signal.SIGKILL)
-                killed = pid
+        while done is None and time.monotonic() < deadline and process.poll() is None:
+            grading = {w: [k for k in keys if str(k).startswith("grade-")] for w, keys in client.processing().items()}
+            grading = {w: keys for w, keys in grading.items() if keys}
+            if grading:
+                done = disturb(client, grading)
             time.sleep(0.05)
-    stdout, stderr = process.communicate(timeout=240)
+    _, stderr = process.communicate(timeout=240)
+    return done, (read_book(out) if process.returncode == 0 else None), process.returncode, stderr
+
+
+def test_a_killed_worker_costs_only_a_retry(graded, tmp_path, cluster):
+    """Kill one worker process while it grades: the batch still ends with the complete gradebook."""
+    import os
+    import signal
+    import time
+
+    def kill(client, grading):
+        worker = next(iter(grading))
+        pid = client.run(os.getpid, workers=[worker])[worker]
+        time.sleep(0.5)  # into the submission, not its first line
+        os.kill(pid, signal.SIGKILL)
+        return pid
+
+    killed, book, returncode, stderr = batch_disturbed(graded, tmp_path, kill, zipped=("drag_sign_flipped",))
     assert killed is not None, "no worker was busy grading"
-    assert process.returncode == 0, stderr[-3000:]
-    book = read_book(out)
+    assert returncode == 0, stderr[-3000:]
     assert without_seconds(book) == without_seconds(read_book(graded["root"] / "local"))  # complete, and no crashed row
 
 
 def test_a_task_the_scheduler_cancels_is_graded_again(graded, tmp_path, cluster):
     """Cancel a grading task on the scheduler (as when its shared data is lost): it is submitted again."""
-    import subprocess
-    import sys
-    import time
-    from tests.grader.conftest import REPO
+    def cancel(client, grading):
+        key = next(iter(grading.values()))[0]
+        client.cancel([distributed.Future(key, client)], force=True)
+        return key
 
-    klass = tmp_path / "class"
-    klass.mkdir()
-    for name in CLASS:
-        add_corpus(name, klass, zipped=False)
-    out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(out), "--scenes",
-           str(graded["scenes"]), "--cluster", graded["address"], "--no-progress"]
-    process = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    cancelled = None
-    with distributed.Client(graded["address"]) as client:
-        deadline = time.monotonic() + 60
-        while cancelled is None and time.monotonic() < deadline and process.poll() is None:
-            keys = [k for keys in client.processing().values() for k in keys if str(k).startswith("grade-")]
-            if keys:
-                client.cancel([distributed.Future(keys[0], client)], force=True)
-                cancelled = keys[0]
-            time.sleep(0.05)
-    stdout, stderr = process.communicate(timeout=240)
+    cancelled, book, returncode, stderr = batch_disturbed(graded, tmp_path, cancel)
     assert cancelled is not None, "no task was being graded"
-    assert process.returncode == 0, stderr[-3000:]
-    assert without_seconds(read_book(out)) == without_seconds(read_book(graded["root"] / "local"))
+    assert returncode == 0, stderr[-3000:]
+    assert without_seconds(book) == without_seconds(read_book(graded["root"] / "local"))
