@@ -42,7 +42,7 @@ def _simulate_parser(sub) -> None:
                    help=f"refuse a run of more than N steps (default {MAX_STEPS:.0e}: a tiny dt is usually a typo)")
     p.add_argument("--engine", default="auto", choices=ENGINES,
                    help="evaluation path (README, Performance): numpy is the reference as graded; floats, fused, "
-                        "lattice and numba give the same trajectory to rounding; auto (default) picks by scene size and run length")
+                        "lattice, numba and native give the same trajectory to rounding; auto (default) picks by scene size and run length")
     p.set_defaults(run=_run_simulate)
 
 

@@ -29,7 +29,7 @@ NUMBA_SPRING_STEPS = 5e7
 NUMBA_OVER_LATTICE = 1.1e8
 # fused / numpy per step, side by side: 0.92 at 180 and 1,984 springs, 1.05-1.09 at 19,800, 1.05-1.20 at 199,080
 FUSED_MAX_SPRINGS = 5000
-# lattice / numpy per step: 0.95 at 1,984 springs, 0.64 at 19,800, 0.53 at 199,080 (grid cloths);
+# lattice / numpy per step: 0.79-0.95 at 1,984 springs, 0.52-0.59 at 19,800, 0.47-0.53 at 199,080 (grid cloths);
 # below about 1,000 springs its two passes per band cost more calls than they save
 LATTICE_MIN_SPRINGS = 1000
 LATTICE_MIN_SHARE = 0.9  # of the springs in bands; the rest goes through SpringForce's gather
