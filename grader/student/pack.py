@@ -8,7 +8,6 @@ the same files twice gives the same bytes.
 """
 from __future__ import annotations
 
-import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -16,7 +15,9 @@ from massspring.reference import package
 from massspring.reference.atomic import atomic_write
 from massspring.reference.contract import COMPONENTS
 
-from massspring.grader.worker.submission import load_submission
+# zipfile and the submission loader are imported where they are used: `massspring` imports this
+# module to build its parser, so every command, `simulate` too, would pay for them at start-up
+
 
 EXIT_NOT_PACKED = 2  # the status of a usage error, as for every massspring command
 ZIP_DATE = (1980, 1, 1, 0, 0, 0)  # the earliest date a zip can hold: the same files give the same bytes
@@ -39,6 +40,8 @@ def check_folder(folder) -> PackCheck:
     if not folder.is_dir():
         result.problems.append(f"{folder}: no such folder (expected a folder with the four .py files)")
         return result
+    from massspring.grader.worker.submission import load_submission
+
     submission = load_submission(folder)
     template = package.student_template()
     for c in COMPONENTS:
@@ -63,6 +66,8 @@ def check_folder(folder) -> PackCheck:
 
 def write_zip(folder, out) -> Path:
     """The four files of ``folder`` at the root of the zip ``out``, written atomically."""
+    import zipfile
+
     folder, out = Path(folder), Path(out)
     with atomic_write(out, "wb") as f, zipfile.ZipFile(f, "w", zipfile.ZIP_DEFLATED) as z:
         for c in COMPONENTS:
