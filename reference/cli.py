@@ -3,6 +3,7 @@
 A user's mistake (a bad scene, an unwritable output, a run of more steps than --max-steps) ends
 with one clear message and exit status 2, never a traceback; a simulation whose state becomes
 non-finite ends with status 3 (with --stop-on-blowup, also one whose energy grows too much).
+``simulate`` of a tiny scene never imports numpy when nothing goes wrong (reference.tiny_run).
 """
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ import os
 import sys
 
 from massspring.reference.engines.select import ENGINES
-from massspring.reference.scene_file import INTEGRATORS, MAX_STEPS, SceneError
+from massspring.reference.scene_xml import INTEGRATORS, MAX_STEPS, SceneError
 
 EXIT_USER_ERROR = 2
 EXIT_BLOW_UP = 3
@@ -47,12 +48,17 @@ def _simulate_parser(sub) -> None:
 
 
 def _run_simulate(args) -> int:
+    from massspring.reference.tiny_run import run_tiny
+
+    status = run_tiny(args)  # a tiny scene's whole run without numpy, where it can; else None
+    if status is not None:
+        return status
     from massspring.reference.implicit_euler import NewtonDidNotConverge
     from massspring.reference.simulation import SimulationBlowUp, settings_for, simulate_spec
     from massspring.reference.scene_file import load_scene
     from massspring.reference.trajectory import TrajectoryError, format_of, open_writer
     from massspring.reference.progress import progress_bar
-    from massspring.reference.summary import print_summary
+    from massspring.reference.summary import force_counts, print_summary
 
     spec = load_scene(args.scene)
     for warning in spec.warnings:
@@ -79,7 +85,7 @@ def _run_simulate(args) -> int:
     finally:
         if writer is not None:
             writer.close()
-    print_summary(spec, settings, scene, result, args.output)
+    print_summary(spec, settings, force_counts(scene), result, args.output)
     return 0
 
 

@@ -18,37 +18,12 @@ from dataclasses import dataclass, field
 import numpy as np
 from lxml import etree
 
-INTEGRATORS = ("explicit-euler", "symplectic-euler", "linearized-implicit-euler", "implicit-euler")
-DEFAULT_PARTICLE_RADIUS = 0.1
-DEFAULT_EDGE_RADIUS = 0.015
+from massspring.reference.scene_xml import (  # noqa: F401 (INTEGRATORS, MAX_STEPS, check_step_count: imported from here too)
+    ELEMENTS, INTEGRATORS, MAX_STEPS, SceneError, check_step_count, collect, parser_options, read_bytes, steps_for)
+
 DEFAULT_PARTICLE_COLOR = (0.651, 0.294, 0.0)
 DEFAULT_EDGE_COLOR = (0.0, 0.388, 0.388)
 DEFAULT_BACKGROUND_COLOR = (1.0, 1.0, 1.0)
-
-# element -> (required attributes, optional attributes with defaults)
-ELEMENTS: dict[str, tuple[tuple[str, ...], dict[str, object]]] = {
-    "description": (("text",), {}),
-    "scenetag": (("tag",), {}),
-    "duration": (("time",), {}),
-    "integrator": (("type", "dt"), {}),
-    "maxsimfreq": (("max",), {}),
-    "particle": (("m", "px", "py", "vx", "vy", "fixed"), {"radius": DEFAULT_PARTICLE_RADIUS, "tag": ""}),
-    "edge": (("i", "j"), {"radius": DEFAULT_EDGE_RADIUS}),
-    "springforce": (("edge", "k", "l0"), {"b": 0.0}),
-    "simplegravity": (("fx", "fy"), {}),
-    "gravitationalforce": (("i", "j", "G"), {}),
-    "dragdamping": (("b",), {}),
-    "particlecolor": (("i", "r", "g", "b"), {}),
-    "edgecolor": (("i", "r", "g", "b"), {}),
-    "backgroundcolor": (("r", "g", "b"), {}),
-    "particlepath": (("i", "duration", "r", "g", "b"), {}),
-}
-MAX_STEPS = 10 ** 8  # a run of more steps is refused unless the caller allows it (massspring simulate --max-steps)
-TEXT_ATTRIBUTES = {("description", "text"), ("scenetag", "tag"), ("integrator", "type"), ("particle", "tag")}
-
-
-class SceneError(ValueError):
-    """A scene file that cannot be simulated; the message says where and why."""
 
 
 @dataclass
@@ -96,6 +71,10 @@ class SceneSpec:
         return len(self.mass)
 
     @property
+    def fixed_count(self) -> int:
+        return int(self.fixed.sum())
+
+    @property
     def spring_endpoints(self) -> np.ndarray:
         """(S, 2) particle indices of each spring's two ends."""
         return self.edges[self.spring_edge]
@@ -104,65 +83,6 @@ class SceneSpec:
     def steps(self) -> int:
         """Number of steps the course tool takes: ceil(duration / dt)."""
         return steps_for(self.duration, self.dt)
-
-
-def steps_for(duration: float, dt: float) -> int:
-    """ceil(duration / dt); a SceneError when that is not a number of steps any run could take."""
-    with np.errstate(all="ignore"):
-        ratio = float(duration) / float(dt) if dt else math.inf
-    if not math.isfinite(ratio) or ratio >= 2.0 ** 63:
-        raise SceneError(f"duration {duration!r} s with dt = {dt!r} s would take {ratio:.3g} steps; "
-                         f"no run can take that many (the cap is {MAX_STEPS:.0e} steps): use a larger dt")
-    return int(math.ceil(ratio))
-
-
-def check_step_count(path: str, duration: float, dt: float, max_steps: int = MAX_STEPS) -> int:
-    """The number of steps of a run, or a SceneError naming the cap when there are more than ``max_steps``."""
-    try:
-        steps = steps_for(duration, dt)
-    except SceneError as exc:
-        raise SceneError(f"{path}: {exc}") from None
-    if steps > max_steps:
-        raise SceneError(f"{path}: duration {duration!r} s with dt = {dt!r} s is {steps} steps, more than the "
-                         f"cap of {max_steps} steps; use a larger dt or a shorter duration "
-                         "(massspring simulate --max-steps N allows more)")
-    return steps
-
-
-def _parser_options() -> dict:
-    """Internal entities (``<!ENTITY dt "0.01">`` in the DOCTYPE) are expanded as any XML reader
-    does; external ones (SYSTEM "file:..." or a URL) are never fetched: they are undefined here,
-    so using one is a clear error. libxml2's entity amplification limit stops "billion laughs"."""
-    return dict(resolve_entities="internal", no_network=True, load_dtd=False, huge_tree=True)
-
-
-class _Collector:
-    """lxml parser target: gathers each top-level element's attributes, grouped by tag.
-
-    Plain dicts instead of element objects make reading a large scene about three times
-    faster; the line numbers that messages need are looked up only when something is wrong.
-    """
-
-    def __init__(self):
-        self.root: str | None = None
-        self.groups: dict[str, list[dict]] = {}
-        self.nested: list[str] = []
-        self.depth = 0
-
-    def start(self, tag, attrib):
-        self.depth += 1
-        if self.depth == 1:
-            self.root = tag
-        elif self.depth == 2:
-            self.groups.setdefault(tag, []).append(attrib)
-        else:
-            self.nested.append(tag)
-
-    def end(self, tag):
-        self.depth -= 1
-
-    def close(self):
-        return self
 
 
 class _Reader:
@@ -175,7 +95,7 @@ class _Reader:
 
     def where(self, tag: str, index: int) -> str:
         if self._tree is None:  # parse again, keeping line numbers, only to report
-            self._tree = etree.fromstring(self.data, etree.XMLParser(**_parser_options()))
+            self._tree = etree.fromstring(self.data, etree.XMLParser(**parser_options()))
         elements = [e for e in self._tree if e.tag == tag]
         return f"{self.path}:{elements[index].sourceline}: <{tag}>"
 
@@ -247,30 +167,11 @@ class _Reader:
 def load_scene(path: str | os.PathLike) -> SceneSpec:
     """Parse and validate a scene file. Raises SceneError on any problem with the file."""
     path = os.fspath(path)
-    try:
-        with open(path, "rb") as f:
-            data = f.read()
-    except FileNotFoundError:
-        raise SceneError(f"{path}: no such scene file") from None
-    except IsADirectoryError:
-        raise SceneError(f"{path}: is a folder, expected a scene file (.xml)") from None
-    except OSError as exc:
-        raise SceneError(f"{path}: cannot read the scene file ({exc.strerror})") from None
-    return parse_scene(data, path)
+    return parse_scene(read_bytes(path), path)
 
 
 def parse_scene(data: bytes, path: str = "<scene>") -> SceneSpec:
-    if not data.strip():
-        raise SceneError(f"{path}: the scene file is empty; expected XML with a <scene> root element")
-    collector = _Collector()
-    parser = etree.XMLParser(target=collector, **_parser_options())
-    try:
-        etree.fromstring(data, parser)
-    except etree.XMLSyntaxError as exc:
-        line = exc.position[0] if exc.position else "?"
-        raise SceneError(f"{path}:{line}: the file is not well-formed XML: {exc.msg}") from None
-    if collector.root != "scene":
-        raise SceneError(f"{path}: the root element is <{collector.root}>; expected <scene>")
+    collector = collect(data, path)
     r = _Reader(path, data, collector.groups)
     for tag in collector.nested:
         r.warnings.append(f"{path}: <{tag}> is nested inside another element; ignored (scene elements sit directly in <scene>)")

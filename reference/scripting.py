@@ -26,6 +26,7 @@ if TYPE_CHECKING:  # numpy.random and hashlib cost 10 ms of start-up; only scrip
 ScriptFn = Callable[[object, float, "np.random.Generator"], None]
 _SCRIPTS: dict[str, ScriptFn] = {}
 _BUNDLED = __package__ + ".scripts"
+BUNDLED_TAGS = ("ParticleFountain",)  # the tags reference.scripts registers (a test keeps this in step)
 _bundled_loaded = False
 _loading_bundled = False
 
@@ -66,6 +67,12 @@ def script_for(tag: str) -> ScriptFn | None:
         return None
     _load_bundled()
     return _SCRIPTS.get(tag)
+
+
+def may_have_script(tag: str) -> bool:
+    """Whether ``script_for(tag)`` could find a script, known without importing the bundled
+    scripts (they import numpy, which a tiny run's process never loads: reference.tiny_run)."""
+    return tag in _SCRIPTS or tag in BUNDLED_TAGS
 
 
 def scene_rng(scene) -> "np.random.Generator":

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import sys
 import time
-from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
@@ -12,11 +11,8 @@ from massspring.reference.components import REFERENCE, Components, build_scene
 from massspring.reference.watch import BlowUpWatch
 from massspring.reference.implicit_euler import NewtonDidNotConverge
 from massspring.reference.scene import Scene
-from massspring.reference.scene_file import MAX_STEPS, SceneError, SceneSpec, check_step_count, steps_for
+from massspring.reference.runs import INTEGRATOR_CLASSES, RunResult, RunSettings, settings_for  # noqa: F401 (imported from here too)
 from massspring.reference.scripting import scene_rng, script_for
-
-INTEGRATOR_CLASSES = {"explicit-euler": "ExplicitEuler", "symplectic-euler": "SymplecticEuler",
-                      "linearized-implicit-euler": "LinearizedImplicitEuler", "implicit-euler": "ImplicitEuler"}
 
 
 class SimulationBlowUp(RuntimeError):
@@ -28,39 +24,6 @@ def warn_on_stderr(message: str) -> None:
     print(f"warning: {message}", file=sys.stderr, flush=True)
 
 
-@dataclass
-class RunSettings:
-    integrator: str
-    dt: float
-    duration: float
-
-    @property
-    def steps(self) -> int:
-        return steps_for(self.duration, self.dt)
-
-
-def settings_for(spec: SceneSpec, integrator: str | None = None, dt: float | None = None,
-                 duration: float | None = None, max_steps: int = MAX_STEPS) -> RunSettings:
-    """The scene's own settings, with command-line overrides; a clear error if any is missing,
-    or if the run would take more than ``max_steps`` steps."""
-    integrator = integrator or spec.integrator
-    dt = spec.dt if dt is None else dt
-    duration = spec.duration if duration is None else duration
-    if integrator is None or dt is None:
-        raise SceneError(f"{spec.path}: the scene has no <integrator type=... dt=...> element; add one or pass --integrator and --dt")
-    if duration is None:
-        raise SceneError(f"{spec.path}: the scene has no <duration time=...> element; add one or pass --duration")
-    if integrator not in INTEGRATOR_CLASSES:
-        raise SceneError(f"{spec.path}: integrator {integrator!r} is not available; "
-                         f"expected one of {', '.join(INTEGRATOR_CLASSES)}")
-    if not dt > 0 or not np.isfinite(dt):
-        raise SceneError(f"{spec.path}: dt = {dt} must be a finite number > 0")
-    if not duration >= 0 or not np.isfinite(duration):
-        raise SceneError(f"{spec.path}: duration = {duration} must be a finite number >= 0")
-    check_step_count(spec.path, float(duration), float(dt), max_steps)
-    return RunSettings(integrator, float(dt), float(duration))
-
-
 def make_integrator(name: str, components: Components = REFERENCE):
     return getattr(components, INTEGRATOR_CLASSES[name])()
 
@@ -69,22 +32,6 @@ def recorded_steps(steps: int, every: int) -> list[int] | range:
     """Step numbers whose state is recorded: 0, every, 2 every, ... and always the last."""
     kept = range(0, steps + 1, every)
     return kept if kept[-1] == steps else [*kept, steps]
-
-
-@dataclass
-class RunResult:
-    steps: int
-    frames: int
-    wall_time: float
-    energy_start: tuple[float, float, float]
-    energy_end: tuple[float, float, float]
-    warnings: list[str] = field(default_factory=list)  # the energy watch's (at most one)
-    engine: str = "numpy"  # the evaluation path that stepped it (reference.engines)
-
-    @property
-    def relative_energy_drift(self) -> float:
-        e0, e1 = self.energy_start[2], self.energy_end[2]
-        return (e1 - e0) / abs(e0) if e0 != 0 else e1 - e0
 
 
 def check_finite(scene: Scene, step: int, last_finite: int | None = None, watch: BlowUpWatch | None = None) -> None:

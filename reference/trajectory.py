@@ -6,18 +6,24 @@
 Writers stream: a frame goes to disk when it is made, so memory stays flat however long the
 run. For ``.npz`` each array streams to its own raw temporary file, zipped with its ``.npy``
 header when the run ends; a run that stops early still leaves every frame it made.
+
+numpy and the zip modules are imported where .npz files are made or any file is read: a
+tiny run writing .bin never loads them (reference.tiny_run), and ``BinWriter`` takes plain
+lists of floats as well as arrays.
 """
 from __future__ import annotations
 
 import os
-import shutil
-import tempfile
-import zipfile
+import struct
+import sys
+from array import array
 from dataclasses import dataclass
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from massspring.reference.atomic import atomic_write
+
+if TYPE_CHECKING:
+    import numpy as np
 
 FORMATS = (".npz", ".bin")
 _NPZ_ARRAYS = ("t", "x", "v", "kinetic", "potential", "total")
@@ -57,13 +63,23 @@ class BinWriter:
         self._file = open(path, "wb")
         self.written = 0
 
-    def write(self, t: float, x: np.ndarray, v: np.ndarray, energies=None) -> None:
-        self._file.write(x.astype("<f8", copy=False).data)
-        self._file.write(v.astype("<f8", copy=False).data)
+    def write(self, t: float, x, v, energies=None) -> None:
+        self._file.write(_little_endian(x))
+        self._file.write(_little_endian(v))
         self.written += 1
 
     def close(self) -> None:
         self._file.close()
+
+
+def _little_endian(values):
+    """float64 little-endian bytes of an array or a list of floats."""
+    if hasattr(values, "astype"):
+        return values.astype("<f8", copy=False).data
+    doubles = array("d", values)
+    if sys.byteorder != "little":
+        doubles.byteswap()
+    return doubles
 
 
 class NpzWriter:
@@ -73,22 +89,29 @@ class NpzWriter:
     needs_energies = True
 
     def __init__(self, path: str, n_dofs: int):
+        import tempfile
+
         self.path = path
         self.n_dofs = n_dofs
         self._dir = tempfile.mkdtemp(prefix=".massspring-", dir=os.path.dirname(os.path.abspath(path)))
         self._files = {name: open(os.path.join(self._dir, name), "wb") for name in _NPZ_ARRAYS}
         self.written = 0
 
-    def write(self, t: float, x: np.ndarray, v: np.ndarray, energies=(np.nan, np.nan, np.nan)) -> None:
+    def write(self, t: float, x, v, energies=(float("nan"),) * 3) -> None:
         f = self._files
-        f["t"].write(np.float64(t).tobytes())
-        f["x"].write(x.astype("<f8", copy=False).data)
-        f["v"].write(v.astype("<f8", copy=False).data)
+        f["t"].write(struct.pack("<d", t))
+        f["x"].write(_little_endian(x))
+        f["v"].write(_little_endian(v))
         for name, value in zip(("kinetic", "potential", "total"), energies):
-            f[name].write(np.float64(value).tobytes())
+            f[name].write(struct.pack("<d", value))
         self.written += 1
 
     def close(self) -> None:
+        import shutil
+        import zipfile
+
+        import numpy as np
+
         for f in self._files.values():
             f.close()
         try:
@@ -116,6 +139,10 @@ def open_writer(path: str | os.PathLike, n_dofs: int):
 
 def read_trajectory(path: str | os.PathLike, num_particles: int | None = None) -> Trajectory:
     """Read either format; ``.bin`` needs the particle count (it has no header)."""
+    import zipfile
+
+    import numpy as np
+
     path = os.fspath(path)
     kind = format_of(path)
     try:

@@ -29,8 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-ENERGY_GROWTH = 10.0  # warn (or stop) when E - E0 exceeds this many times the initial scale (energy_scale)
-CHECKPOINT_EVERY = 256  # steps between kept states and energy checks; simulation.run checks at least this often
+from massspring.reference.runs import CHECKPOINT_EVERY, ENERGY_GROWTH
 
 
 def energy_scale(scene, energies: tuple[float, float, float] | None = None) -> tuple[float, float]:

@@ -10,7 +10,7 @@ import os
 import sys
 from pathlib import Path
 
-from massspring.reference.scene_file import SceneError
+from massspring.reference.scene_xml import SceneError
 
 from massspring.reference import package
 

@@ -18,21 +18,48 @@ reported exactly as on the numpy path.
 from __future__ import annotations
 
 import math
-
-from massspring.reference.engines.table import ForceTable
+from dataclasses import dataclass
 
 HYPOT_PAIRS = 64  # PairIncidence.length: hypot for up to this many pairs, sqrt above
+
+
+@dataclass
+class PlainForces:
+    """A scene's forces and masses as Python numbers, in ``Scene.grad_u``'s order: what the
+    written step reads (from a ForceTable, or from ``reference.tiny_scene`` without numpy)."""
+    springs: list  # (i, j, k, k l0, b, l0) per spring
+    pairs: list  # (i, j, G m_i m_j) per gravitating pair
+    gravity: list  # per <simplegravity>: m (fx, fy) per state entry
+    drag: list  # b per <dragdamping>
+    inverse_mass: list  # 1/m per state entry, 0 on fixed particles
+    fixed_dofs: set  # the state entries of fixed particles
+
+
+def plain_forces(scene, table) -> PlainForces:
+    """A ForceTable (and the scene's cached 1/m) as Python numbers."""
+    springs = [(i, j, k, k_l0, b, l0) for (i, j), k, k_l0, b, l0 in zip(
+        table.spring_ends.tolist(), table.k.tolist(), table.k_l0.tolist(), table.b.tolist(), table.l0.tolist())]
+    pairs = [(i, j, gmm) for (i, j), gmm in zip(table.pair_ends.tolist(), table.gmm.tolist())]
+    return PlainForces(springs, pairs, [g.tolist() for g in table.gravity], [float(b) for b in table.drag],
+                       scene.inverse_mass.tolist(), set(scene.fixed_dofs.tolist()))
+
+
+def compile_advance(forces: PlainForces, symplectic: bool, name: str):
+    """(advance, its constants, its source): ``advance(count, dt, constants, x0, ..., v0, ...)``
+    returns (steps done, x, v); fewer steps than ``count`` when the next one divides by zero."""
+    source, constants = step_source(forces, symplectic)
+    namespace = {"hypot": math.hypot, "sqrt": math.sqrt}
+    exec(compile(source, f"<floats engine for {name}>", "exec"), namespace)
+    return namespace["advance"], constants, source
 
 
 class FloatStepper:
     name = "floats"
 
-    def __init__(self, scene, table: ForceTable, integrator: str, fallback):
+    def __init__(self, scene, table, integrator: str, fallback):
         self._fallback = fallback  # the numpy integrator, for a step that divides by zero
-        self.source, constants = step_source(scene, table, integrator == "symplectic-euler")
-        namespace = {"hypot": math.hypot, "sqrt": math.sqrt}
-        exec(compile(self.source, f"<floats engine for {scene.spec.path}>", "exec"), namespace)
-        self._run, self._constants = namespace["advance"], constants
+        self._run, self._constants, self.source = compile_advance(
+            plain_forces(scene, table), integrator == "symplectic-euler", scene.spec.path)
 
     def step(self, scene, dt: float) -> None:
         self.advance(scene, dt, 1)
@@ -48,9 +75,9 @@ class FloatStepper:
                 count -= 1
 
 
-def step_source(scene, table: ForceTable, symplectic: bool) -> tuple[str, tuple]:
+def step_source(forces: PlainForces, symplectic: bool) -> tuple[str, tuple]:
     """(source of ``advance(count, dt, constants, x0, ..., v0, ...)``, the constants it unpacks)."""
-    n2 = len(scene.x)
+    n2 = len(forces.inverse_mass)
     names, values = [], []
 
     def constant(prefix: str, value: float) -> str:
@@ -61,13 +88,13 @@ def step_source(scene, table: ForceTable, symplectic: bool) -> tuple[str, tuple]
     terms = [[] for _ in range(n2)]  # per state entry, what its gradient sums, in order
     body = []
     pushes = []
-    for s, ((i, j), k, k_l0, b, l0) in enumerate(zip(table.spring_ends.tolist(), table.k.tolist(),
-                                                     table.k_l0.tolist(), table.b.tolist(), table.l0.tolist())):
+    damped = any(b != 0.0 for _i, _j, _k, _k_l0, b, _l0 in forces.springs)  # as SpringForce.__init__
+    for s, (i, j, k, k_l0, b, l0) in enumerate(forces.springs):
         i, j = 2 * i, 2 * j
-        body += _difference(i, j, table.springs <= HYPOT_PAIRS)
+        body += _difference(i, j, len(forces.springs) <= HYPOT_PAIRS)
         zero = l0 == 0.0
         body.append(f"c = {constant('k', k)} - " + ("0.0" if zero else f"{constant('kl', k_l0)} / l"))
-        if table.damped:
+        if damped:
             body.append("ll = l * l")
             damping = f"c += (dx * (v{i} - v{j}) + dy * (v{i + 1} - v{j + 1})) * {constant('b', b)} / ll"
             body.append(f"if ll != 0.0: {damping}" if zero else damping)  # zero rest, l = 0: no damping
@@ -75,25 +102,24 @@ def step_source(scene, table: ForceTable, symplectic: bool) -> tuple[str, tuple]
         pushes.append((i, j, f"sx{s}", f"sy{s}"))
     _scatter(pushes, terms)
     pushes = []
-    for p, ((i, j), gmm) in enumerate(zip(table.pair_ends.tolist(), table.gmm.tolist())):
+    for p, (i, j, gmm) in enumerate(forces.pairs):
         i, j = 2 * i, 2 * j
-        body += _difference(i, j, table.pairs <= HYPOT_PAIRS)
+        body += _difference(i, j, len(forces.pairs) <= HYPOT_PAIRS)
         body.append(f"c = {constant('gmm', gmm)} / (l * l * l)")
         body.append(f"px{p} = dx * c; py{p} = dy * c")
         pushes.append((i, j, f"px{p}", f"py{p}"))
     _scatter(pushes, terms)
-    for mg in table.gravity:
-        for a, value in enumerate(mg.tolist()):
+    for mg in forces.gravity:
+        for a, value in enumerate(mg):
             terms[a].append(f"- {constant('mg', value)}")
-    for b in table.drag:
+    for b in forces.drag:
         drag = constant("drag", b)
         for a in range(n2):
             terms[a].append(f"+ {drag} * v{a}")
     body += [f"g{a} = 0.0 {' '.join(t)}".rstrip() for a, t in enumerate(terms)]
-    inverse = [constant("im", w) for w in scene.inverse_mass.tolist()]
-    fixed = set(scene.fixed_dofs.tolist())
+    inverse = [constant("im", w) for w in forces.inverse_mass]
     velocity = [f"v{a} = v{a} + g{a} * {inverse[a]} * h" for a in range(n2)]  # fixed: + 0 (or NaN, as numpy)
-    position = [f"x{a} = x{a} + v{a} * dt" for a in range(n2) if a not in fixed]
+    position = [f"x{a} = x{a} + v{a} * dt" for a in range(n2) if a not in forces.fixed_dofs]
     update = velocity + position if symplectic else position + velocity
     xs = ", ".join(f"x{a}" for a in range(n2))
     vs = ", ".join(f"v{a}" for a in range(n2))

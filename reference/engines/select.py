@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import importlib.util
 
-from massspring.reference.scene_file import SceneError
+from massspring.reference.scene_xml import SceneError
 
 ENGINES = ("auto", "numpy", "floats", "fused", "lattice", "numba", "native")
 # Plain floats beat numpy's per-call overhead up to about 45 springs and pairs (measured side

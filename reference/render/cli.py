@@ -10,7 +10,7 @@ import argparse
 import sys
 import time
 
-from massspring.reference.scene_file import INTEGRATORS
+from massspring.reference.scene_xml import INTEGRATORS
 
 EXIT_USER_ERROR = 2
 EXIT_BLOW_UP = 3
