@@ -17,7 +17,12 @@ from dataclasses import dataclass
 from massspring.reference.engines.floats import PlainForces
 from massspring.reference.engines.select import FLOAT_FORCES, FLOAT_PARTICLES
 from massspring.reference.scene_xml import (ELEMENTS, INT_ATTRIBUTES, INTEGRATORS, SINGLE, TEXT_ATTRIBUTES,
-                                            SceneError, collect, read_bytes, steps_for)
+                                            SceneError, collect, steps_for)
+
+
+# A tiny scene's file is far smaller (the largest bundled one is 8 KB); a larger one is left to
+# scene_file unparsed, so a cloth's process does not parse its scene twice.
+MAX_BYTES = 1 << 16
 
 
 class _Declined(Exception):
@@ -94,9 +99,13 @@ def read_tiny(path: str) -> TinyScene | None:
     """The scene at ``path`` if it is tiny (floats' size: select.FLOAT_PARTICLES, FLOAT_FORCES)
     and clean, else None."""
     try:
-        groups = _clean_groups(collect(read_bytes(path), path))
+        with open(path, "rb") as f:
+            data = f.read(MAX_BYTES + 1)
+        if len(data) > MAX_BYTES:
+            return None
+        groups = _clean_groups(collect(data, path))
         return _scene(path, groups) if groups is not None else None
-    except (SceneError, _Declined):
+    except (OSError, SceneError, _Declined):
         return None
 
 

@@ -14,7 +14,8 @@ other work hits every path alike, and reported as medians:
 2. whole ``massspring simulate`` processes for the 100 x 100 cloth at 1000 and 5000 steps and
    for sun-earth, per engine: wall time, peak RSS, ratio to numpy and implied ratio to C++
    (C++ = 0.52 x numpy's process at 1000 steps, 0.55 x at 5000); each engine's fixed cost and
-   cost per step, and numba's break-even;
+   cost per step, and numba's break-even; sun-earth's ``auto`` is the tiny run, whose process
+   never imports numpy (reference.tiny_run), beside ``floats``, the same step in the numpy process;
 3. start-up: the interpreter, ``import numpy``, ``import numba``, the command line's imports,
    and parsing the 2.3 MB cloth scene.
 
@@ -212,11 +213,12 @@ def section_process(rounds: int) -> None:
     for n, (label, _, engine, steps) in enumerate(jobs):
         ratio = median[n] / numpy_of[label]
         cpp = f"{ratio / CPP_PROCESS[steps]:.2f}" if steps else ""
-        rows.append([label if engine == "numpy" else "", engine, f"{median[n]:.3f}", f"{min(walls[n]):.3f}",
+        shown = "auto (tiny run: no numpy)" if engine == "auto" and steps is None else engine
+        rows.append([label if engine == "numpy" else "", shown, f"{median[n]:.3f}", f"{min(walls[n]):.3f}",
                      f"{ratio:.3f}", cpp, f"{rss[n] / 2**20:.1f}"])
     table(["scene", "engine", "median s", "fastest s", "x numpy", "x C++", "peak RSS MiB"], rows)
     print("  (x C++ from FOSSSIM.md: the C++ tool's process is 0.52 x numpy's at 1000 steps, 0.55 x at 5000; "
-          "sun-earth: C++ 0.019 s)")
+          "sun-earth: C++ 0.019 s; the issue's target for its whole process is <= 0.12 s)")
     fixed = {}
     for engine in ("fused", "lattice", "numba", "native"):
         if engine not in engines:
@@ -245,7 +247,9 @@ def section_startup(rounds: int) -> None:
                "from massspring.reference.cli import build_parser; build_parser()"),
               ("... and simulate's imports", "from massspring.reference.cli import build_parser; build_parser(); "
                "import massspring.reference.simulation, massspring.reference.trajectory, "
-               "massspring.reference.summary, massspring.reference.progress")]
+               "massspring.reference.summary, massspring.reference.progress"),
+              ("... a tiny run's imports instead (no numpy)", "from massspring.reference.cli import build_parser; "
+               "build_parser(); import massspring.reference.tiny_run")]
     from massspring.reference.engines.select import numba_available
     if numba_available():
         probes.append(("import numba", "import numba"))

@@ -21,7 +21,7 @@ from massspring.reference.engines.table import force_table
 from massspring.reference.scene_file import SceneError, load_scene, parse_scene
 from massspring.reference.tiny_scene import read_tiny
 
-from ._helpers import ASSETS, BAD_SCENES, scene_text
+from ._helpers import ASSETS, BAD_SCENES, particle, scene_text
 
 BUNDLED = sorted(ASSETS.rglob("*.xml"))
 SMALL = [p for p in BUNDLED if p.stat().st_size < 3000]  # the scenes the breakage test starts from
@@ -161,3 +161,12 @@ def test_a_broken_tiny_scene_is_taken_only_if_scene_file_reads_it_cleanly(tmp_pa
     assert_read_alike(tiny, spec)
     for value in tiny.mass + tiny.x + tiny.v:
         assert math.isfinite(value)
+
+
+def test_a_large_file_is_declined_unparsed(write_scene, monkeypatch):
+    """A cloth's process must not parse its scene twice: a file over MAX_BYTES is never handed to lxml."""
+    from massspring.reference import tiny_scene
+
+    path = write_scene(scene_text(particle(), f"<description text='{'x' * tiny_scene.MAX_BYTES}'/>"))
+    monkeypatch.setattr(tiny_scene, "collect", lambda data, path: pytest.fail("the large file was parsed"))
+    assert read_tiny(str(path)) is None
