@@ -5,7 +5,8 @@ integrator's ``step``. The other engines compute the same pushes from the same c
 rounding; ``fused`` in the same order, bit for bit), for scenes built entirely from the
 reference's classes:
 
-- ``floats``: plain Python floats, no numpy call per step (tiny scenes, e.g. sun-earth);
+- ``floats``: plain Python floats, no numpy call per step (tiny scenes, e.g. sun-earth; the
+  ``simulate`` command runs such a scene's whole process on it without numpy: reference.tiny_run);
 - ``fused``: numpy with preallocated buffers, cached m g and one ``bincount`` scatter
   (bit for bit the numpy engine's results);
 - ``lattice``: a regular mesh's springs as shifted slices of the state, no gather or scatter;
