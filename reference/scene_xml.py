@@ -1,14 +1,13 @@
 """A scene file's XML read into plain groups of attributes, and what every scene reader shares.
 
-Nothing here imports numpy: ``scene_file`` turns the groups into a SceneSpec (numpy arrays,
-every check with its message) and ``tiny_scene`` reads a small clean scene into Python
-numbers, for a run whose whole process never loads numpy.
+Nothing here imports numpy, and lxml only when ``collect`` parses: ``scene_file`` turns the
+groups into a SceneSpec (numpy arrays, every check with its message) and ``tiny_scene`` reads a
+small clean scene into Python numbers (with the standard library's expat, 1 ms to import where
+lxml takes 25), for a run whose whole process loads neither.
 """
 from __future__ import annotations
 
 import math
-
-from lxml import etree
 
 INTEGRATORS = ("explicit-euler", "symplectic-euler", "linearized-implicit-euler", "implicit-euler")
 DEFAULT_PARTICLE_RADIUS = 0.1
@@ -117,6 +116,8 @@ def read_bytes(path: str) -> bytes:
 
 def collect(data: bytes, path: str) -> Collector:
     """The elements of a well-formed file whose root is <scene>, or a SceneError saying what it is instead."""
+    from lxml import etree
+
     if not data.strip():
         raise SceneError(f"{path}: the scene file is empty; expected XML with a <scene> root element")
     collector = Collector()

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from massspring.reference.engines.floats import PlainForces
 from massspring.reference.engines.select import FLOAT_FORCES, FLOAT_PARTICLES
 from massspring.reference.scene_xml import (ELEMENTS, INT_ATTRIBUTES, INTEGRATORS, SINGLE, TEXT_ATTRIBUTES,
-                                            SceneError, collect, steps_for)
+                                            Collector, SceneError, steps_for)
 
 
 # A tiny scene's file is far smaller (the largest bundled one is 8 KB); a larger one is left to
@@ -103,10 +103,29 @@ def read_tiny(path: str) -> TinyScene | None:
             data = f.read(MAX_BYTES + 1)
         if len(data) > MAX_BYTES:
             return None
-        groups = _clean_groups(collect(data, path))
+        collector = parse_plain(data)
+        groups = _clean_groups(collector) if collector is not None else None
         return _scene(path, groups) if groups is not None else None
     except (OSError, SceneError, _Declined):
         return None
+
+
+def parse_plain(data: bytes) -> Collector | None:
+    """The elements of plain XML, parsed by the standard library's expat: ASCII, no DOCTYPE (so no
+    entities), no namespaces, the subset where expat and lxml's libxml2 read a file alike (the
+    tests cross-check them on broken files). Anything else, and anything expat rejects, is None."""
+    from xml.parsers import expat
+
+    if not data.isascii() or b"<!DOCTYPE" in data or b"xmlns" in data:
+        return None
+    collector = Collector()
+    parser = expat.ParserCreate()
+    parser.StartElementHandler, parser.EndElementHandler = collector.start, collector.end
+    try:
+        parser.Parse(data, True)
+    except expat.ExpatError:
+        return None
+    return collector if collector.root == "scene" else None
 
 
 def _clean_groups(collector) -> dict[str, list[dict]] | None:

@@ -63,20 +63,20 @@ def test_a_tiny_run_says_and_writes_what_the_full_path_does(capsys, tmp_path, mo
     assert simulate(capsys, argv) == full  # the command, declined or not
 
 
-def test_a_tiny_run_never_imports_numpy(tmp_path):
+def test_a_tiny_run_never_imports_numpy_or_lxml(tmp_path):
     code = ("import sys; from massspring.reference.cli import main; status = main(sys.argv[1:]); "
-            "print('numpy' in sys.modules, status)")
+            "print('numpy' in sys.modules, 'lxml' in sys.modules, status)")
 
     def run(*argv) -> str:
         done = subprocess.run([sys.executable, "-c", code, "simulate", *map(str, argv), "--no-progress"],
                               cwd=tmp_path, capture_output=True, text=True, timeout=60)
         return done.stdout.splitlines()[-1]
 
-    assert run(SUN_EARTH) == "False 0"
-    assert run(SUN_EARTH, "-o", "run.bin") == "False 0"
+    assert run(SUN_EARTH) == "False False 0"
+    assert run(SUN_EARTH, "-o", "run.bin") == "False False 0"
     assert (tmp_path / "run.bin").stat().st_size == 4001 * 8 * 8  # 4001 frames of x (4) and v (4)
-    assert run(SUN_EARTH, "-o", "run.npz") == "True 0"  # the full path writes .npz
-    assert run(ASSETS / "HardCases" / "coincident_particles.xml") == "True 3"  # and reports a blow-up
+    assert run(SUN_EARTH, "-o", "run.npz") == "True True 0"  # the full path writes .npz
+    assert run(ASSETS / "HardCases" / "coincident_particles.xml") == "True True 3"  # and reports a blow-up
 
 
 @pytest.mark.parametrize("extra", [["--engine", "numpy"], ["--integrator", "implicit-euler"], ["--every", "0"],

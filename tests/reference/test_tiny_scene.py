@@ -111,6 +111,15 @@ def test_a_missing_or_unreadable_file_is_declined(tmp_path):
     assert read_tiny(str(tmp_path / "broken.xml")) is None
 
 
+def test_a_namespaced_scene_is_declined(write_scene):
+    """lxml reads <scene xmlns="..."> as another root element; expat (without namespaces) would not."""
+    path = write_scene("<scene xmlns='http://example.org/s'><particle m='1' px='0' py='0' vx='0' vy='0' fixed='0'/>"
+                       "<integrator type='explicit-euler' dt='0.1'/><duration time='1'/></scene>")
+    with pytest.raises(SceneError, match="root element"):
+        load_scene(path)
+    assert read_tiny(str(path)) is None
+
+
 # --- random breakage: tiny_scene takes a broken scene only where scene_file reads it cleanly ----------
 
 TEXTS = ["0", "1", "-1", "2", "0.5", "-0.0", " 3 ", "+1", "1_0", "1e400", "-1e400", "1e-400", "nan", "inf",
@@ -163,10 +172,41 @@ def test_a_broken_tiny_scene_is_taken_only_if_scene_file_reads_it_cleanly(tmp_pa
         assert math.isfinite(value)
 
 
+# XML-level breakage, where expat (tiny_scene) and libxml2 (scene_file) must agree on what a file says
+PIECES = [b"<", b">", b"&", b'"', b"'", b"=", b"/", b" ", b"\t", b"\n", b"\r", b"&#9;", b"&#10;", b"&amp;", b"&lt;",
+          b"&bogus;", b"<!-- c -->", b"<?pi x?>", b"<![CDATA[x]]>", b' xmlns="u"', b"\xc3\xa9", b"\x00",
+          b"<!DOCTYPE scene>", b'<?xml version="1.0" encoding="UTF-8"?>', b"<a/>", b"</scene>", b"e5", b"-"]
+
+
+@st.composite
+def garbled_files(draw) -> bytes:
+    data = draw(st.sampled_from(SMALL)).read_bytes()
+    for _ in range(draw(st.integers(1, 3))):
+        at = draw(st.integers(0, len(data)))
+        if draw(st.booleans()):
+            data = data[:at] + draw(st.sampled_from(PIECES)) + data[at:]
+        else:
+            data = data[:at] + data[at + draw(st.integers(1, 8)):]
+    return data
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=garbled_files())
+def test_a_garbled_file_is_taken_only_if_scene_file_reads_it_cleanly_to_the_same_numbers(tmp_path, data):
+    path = tmp_path / "garbled.xml"
+    path.write_bytes(data)
+    tiny = read_tiny(str(path))
+    if tiny is None:
+        event("declined")
+        return
+    event("taken")
+    assert_read_alike(tiny, parse_scene(data, str(path)))  # raises if scene_file rejects it
+
+
 def test_a_large_file_is_declined_unparsed(write_scene, monkeypatch):
     """A cloth's process must not parse its scene twice: a file over MAX_BYTES is never handed to lxml."""
     from massspring.reference import tiny_scene
 
     path = write_scene(scene_text(particle(), f"<description text='{'x' * tiny_scene.MAX_BYTES}'/>"))
-    monkeypatch.setattr(tiny_scene, "collect", lambda data, path: pytest.fail("the large file was parsed"))
+    monkeypatch.setattr(tiny_scene, "parse_plain", lambda data: pytest.fail("the large file was parsed"))
     assert read_tiny(str(path)) is None
