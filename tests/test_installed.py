@@ -182,6 +182,18 @@ def test_a_cloth_runs_on_the_native_engine_the_install_built(installed, tmp_path
         assert engine in ("fused", "lattice"), done.stdout
 
 
+def test_a_tiny_scene_runs_without_importing_numpy_or_lxml(installed, tmp_path):
+    """The installed `massspring simulate` of a two-body orbit (reference.tiny_run) imports neither."""
+    scene = installed[3] / "GravityTests" / "test02symplectic.xml"  # dt 0.01, 13 s: 1300 steps
+    done = run(installed, "simulate", scene, "--no-progress", "-o", tmp_path / "orbit.bin",
+               env={"PYTHONPROFILEIMPORTTIME": "1"})
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "engine      floats" in done.stdout and "1301 frames" in done.stdout
+    imported = {line.split("|")[-1].strip() for line in done.stderr.splitlines() if line.startswith("import time:")}
+    assert "massspring.reference.tiny_run" in imported  # the check below can see what was imported
+    assert not {"numpy", "lxml", "lxml.etree"} & imported
+
+
 def test_the_pytest_plugin_is_found_through_its_entry_point(installed):
     """No conftest and no checkout: ``pytest --massspring DIR`` in the fresh venv, from the empty folder."""
     python, _, work, scenes = installed
