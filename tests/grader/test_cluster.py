@@ -20,7 +20,29 @@ CLASS = ("correct", "spring_sign_flipped", "drag_sign_flipped", "syntax_error")
 def cluster():
     with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None,
                                   worker_dashboard_address=None) as local:
+        with distributed.Client(local) as client:
+            own_cpus(client)
         yield local
+
+
+def own_cpus(client):
+    """Give each worker process a CPU of its own, as two machines would have: a worker grades on
+    the first CPU it is allowed (slot 0, grader.sandbox.launch.pin_to_one_cpu), so the two workers of
+    a LocalCluster would otherwise take turns on one core. Limits are CPU time: no grade changes."""
+    import os
+
+    def only(cpu):
+        for thread in os.listdir("/proc/self/task"):  # the threads it has; later ones inherit
+            try:
+                os.sched_setaffinity(int(thread), {cpu})
+            except OSError:  # a thread that has ended since
+                pass
+
+    if not hasattr(os, "sched_setaffinity"):
+        return
+    cpus = sorted(os.sched_getaffinity(0))
+    for i, worker in enumerate(sorted(client.scheduler_info()["workers"])):
+        client.run(only, cpus[i % len(cpus)], workers=[worker])
 
 
 @pytest.fixture(scope="module")
@@ -82,12 +104,23 @@ def test_cluster_check_passes_against_it(graded):
     assert done.stdout.count("compatible") == 3 and "numpy" in done.stdout  # two workers, and the verdict
 
 
-def test_cluster_check_fails_when_unreachable():
+@pytest.fixture(scope="module", autouse=True)
+def unreachable_check():
+    """``cluster-check`` against nothing, started with the module: it waits out its 10 s connect
+    time-out while the other tests grade, not on a core of its own."""
     import subprocess
     import sys
-    done = subprocess.run([sys.executable, "-m", "massspring.reference.cli", "cluster-check", "tcp://127.0.0.1:9"],
-                          capture_output=True, text=True, timeout=60)
-    assert done.returncode == 2 and "cannot reach" in done.stderr
+    process = subprocess.Popen([sys.executable, "-m", "massspring.reference.cli", "cluster-check", "tcp://127.0.0.1:9"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    yield process
+    if process.poll() is None:
+        process.kill()
+    process.communicate()
+
+
+def test_cluster_check_fails_when_unreachable(unreachable_check):
+    _, stderr = unreachable_check.communicate(timeout=60)
+    assert unreachable_check.returncode == 2 and "cannot reach" in stderr
 
 
 def test_an_incompatible_worker_is_reported():
@@ -112,6 +145,9 @@ def batch_disturbed(graded, tmp_path, disturb, zipped=()):
     for name in CLASS:
         add_corpus(name, klass, zipped=name in zipped)
     out = tmp_path / "out"
+    with distributed.Client(graded["address"]) as client:
+        client.wait_for_workers(2, timeout=120)  # a worker killed by an earlier test is back
+        own_cpus(client)  # the nanny started it with every CPU again
     cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(out), "--scenes",
            str(graded["scenes"]), "--cluster", graded["address"], "--no-progress"]
     process = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

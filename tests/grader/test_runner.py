@@ -53,8 +53,14 @@ def scores(report):
     return {c: report.component_score(c) for c in COMPONENT_NAMES}
 
 
-def test_reference_scores_full_marks_on_every_scene(all_runs):
-    report = grade(reference_submission(), all_runs, free_run=False)
+@pytest.fixture(scope="module")
+def reference_report(all_runs):
+    """The reference solution graded on every bundled scene (read, never changed, by the tests)."""
+    return grade(reference_submission(), all_runs, free_run=False)
+
+
+def test_reference_scores_full_marks_on_every_scene(reference_report):
+    report = reference_report
     failed = [(r.name, r.outcome.message) for r in report.results if not r.outcome.passed]
     assert failed == []
     assert report.score == pytest.approx(100.0)
@@ -97,9 +103,9 @@ def test_scene_failure_names_step_particle_and_forces(runs):
     assert "expected" in message and "got" in message
 
 
-def test_scene_check_attributes_each_component(runs, all_runs):
+def test_scene_check_attributes_each_component(reference_report, all_runs):
     """A scene with springs and symplectic Euler is run once for each of the two."""
-    report = grade(reference_submission(), runs, free_run=False)
+    report = reference_report  # every scene, so this one too
     name = "scene SpringTests/test00symplectic"
     assert {r.component for r in report.results if r.name == name} == {"SpringForce", "SymplecticEuler"}
     run = next(r for r in all_runs if r.name == "GravityTests/test00explicit")
