@@ -125,6 +125,13 @@ def test_a_namespaced_scene_is_declined(write_scene):
 TEXTS = ["0", "1", "-1", "2", "0.5", "-0.0", " 3 ", "+1", "1_0", "1e400", "-1e400", "1e-400", "nan", "inf",
          "", "abc", "0x10", "1.0", "3.", "9223372036854775808", "-9223372036854775809", "1e308", "64", "100"]
 PARSER = etree.XMLParser(resolve_entities=False)
+RANDOM_FILES = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+
+
+def read_tiny_of(tmp_path, data: bytes):
+    path = tmp_path / "random.xml"
+    path.write_bytes(data)
+    return read_tiny(str(path)), str(path)
 
 
 @st.composite
@@ -149,14 +156,12 @@ def broken_scenes(draw) -> bytes:
     return etree.tostring(root)
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@RANDOM_FILES
 @given(data=broken_scenes())
 def test_a_broken_tiny_scene_is_taken_only_if_scene_file_reads_it_cleanly(tmp_path, data):
-    path = tmp_path / "broken.xml"
-    path.write_bytes(data)
-    tiny = read_tiny(str(path))
+    tiny, path = read_tiny_of(tmp_path, data)
     try:
-        spec = parse_scene(data, str(path))
+        spec = parse_scene(data, path)
     except SceneError:
         event("scene_file rejects it")
         assert tiny is None, "tiny_scene took a scene scene_file rejects"
@@ -190,17 +195,15 @@ def garbled_files(draw) -> bytes:
     return data
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@RANDOM_FILES
 @given(data=garbled_files())
 def test_a_garbled_file_is_taken_only_if_scene_file_reads_it_cleanly_to_the_same_numbers(tmp_path, data):
-    path = tmp_path / "garbled.xml"
-    path.write_bytes(data)
-    tiny = read_tiny(str(path))
+    tiny, path = read_tiny_of(tmp_path, data)
     if tiny is None:
         event("declined")
         return
     event("taken")
-    assert_read_alike(tiny, parse_scene(data, str(path)))  # raises if scene_file rejects it
+    assert_read_alike(tiny, parse_scene(data, path))  # raises if scene_file rejects it
 
 
 def test_a_large_file_is_declined_unparsed(write_scene, monkeypatch):
