@@ -16,6 +16,11 @@ ENERGY_GROWTH = 10.0  # warn (or stop) when E - E0 exceeds this many times the i
 CHECKPOINT_EVERY = 256  # steps between a run's checks of its state (and kept states, energy checks: watch)
 
 
+def energy_grew(total: float, e0: float, scale: float) -> bool:
+    """Whether a total energy is past the watch's threshold: non-finite, or above E0 + ENERGY_GROWTH * S."""
+    return not (math.isfinite(total) and total - e0 <= ENERGY_GROWTH * scale)
+
+
 @dataclass
 class RunSettings:
     integrator: str

@@ -1,12 +1,14 @@
 """The short report ``massspring simulate`` prints (the full path's and ``tiny_run``'s alike)."""
 from __future__ import annotations
 
+from collections import Counter
+
 
 def describe_forces(counts) -> str:
     """"19800 SpringForce, 1 SimpleGravityForce" from (class name, count) pairs in the scene's order."""
-    totals: dict[str, int] = {}
+    totals = Counter()
     for name, n in counts:
-        totals[name] = totals.get(name, 0) + n
+        totals[name] += n
     return ", ".join(f"{n} {name}" for name, n in totals.items()) or "none"
 
 

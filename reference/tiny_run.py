@@ -19,12 +19,12 @@ import time
 from massspring.reference.engines.floats import compile_advance
 from massspring.reference.engines.select import EXPLICIT
 from massspring.reference.progress import progress_bar
-from massspring.reference.runs import CHECKPOINT_EVERY, ENERGY_GROWTH, RunResult, settings_for
+from massspring.reference.runs import CHECKPOINT_EVERY, RunResult, energy_grew, settings_for
 from massspring.reference.scene_xml import SceneError
 from massspring.reference.scripting import may_have_script
 from massspring.reference.summary import describe_forces, print_summary
 from massspring.reference.tiny_scene import TinyScene, read_tiny
-from massspring.reference.trajectory import TrajectoryError, open_writer
+from massspring.reference.trajectory import TrajectoryError, format_of, open_writer
 
 
 class _Decline(Exception):
@@ -35,12 +35,12 @@ def run_tiny(args) -> int | None:
     """Exit status 0 after the summary is printed, or None if the full path is to run the scene."""
     if args.engine != "auto" or args.every < 1 or args.max_steps < 0:
         return None
-    if args.output and not (args.output.lower().endswith(".bin") and args.every == 1):
-        return None
     scene = read_tiny(args.scene)
     if scene is None or may_have_script(scene.tag):
         return None
     try:
+        if args.output and (format_of(args.output) != ".bin" or args.every != 1):
+            return None
         settings = settings_for(scene, args.integrator, args.dt, args.duration, max_steps=args.max_steps)
         if settings.integrator not in EXPLICIT:
             return None
@@ -69,7 +69,7 @@ def _run(scene: TinyScene, settings, writer, progress: bool) -> RunResult:
 
     def check(energies) -> None:
         finite = all(map(math.isfinite, x)) and all(map(math.isfinite, v))
-        if not (finite and math.isfinite(energies[2]) and energies[2] - e0 <= ENERGY_GROWTH * scale):
+        if not finite or energy_grew(energies[2], e0, scale):
             raise _Decline
 
     if writer is not None:

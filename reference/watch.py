@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from massspring.reference.runs import CHECKPOINT_EVERY, ENERGY_GROWTH
+from massspring.reference.runs import CHECKPOINT_EVERY, ENERGY_GROWTH, energy_grew
 
 
 def energy_scale(scene, energies: tuple[float, float, float] | None = None) -> tuple[float, float]:
@@ -104,7 +104,7 @@ class BlowUpWatch:
         sim.x, sim.v = x, v
         with np.errstate(all="ignore"):
             total = sim.energies()[2]
-        return not (math.isfinite(total) and total - self.e0 <= ENERGY_GROWTH * self.scale)
+        return energy_grew(total, self.e0, self.scale)
 
     def after_finite(self, n: int, energies=None) -> str | None:
         """A message the first time the energy grew too much by step n (whose state is finite); keep
@@ -117,7 +117,7 @@ class BlowUpWatch:
                     energies = self.scene.energies()
             if self.scale is None:  # the run started with no energy at all: the first one seen sets the scale
                 self._set_baseline(energies)
-            elif not (math.isfinite(energies[2]) and energies[2] - self.e0 <= ENERGY_GROWTH * self.scale):
+            elif energy_grew(energies[2], self.e0, self.scale):
                 self.energy_watch = False  # said once; the run goes on unless told to stop
                 message = self._energy_message(n, energies[2])
                 if every:
