@@ -36,7 +36,7 @@ from pathlib import Path
 from massspring.grader.instructor import archive
 from massspring.grader.instructor import one_submission
 from massspring.grader.instructor import gradebook
-from massspring.grader.sandbox.launch import remove_tree
+from massspring.grader.sandbox.launch import lease_cpu_slot, remove_tree
 from massspring.grader.status import ERROR, internal_reason
 from massspring.reference import package
 
@@ -111,7 +111,9 @@ def _grade(payload: dict, runs: list, options, grading: str) -> dict:
         if "error" in payload:  # the submitting side found it not gradable (a folder too large to ship)
             def stage(entry, dest, reason=payload["error"]):
                 raise archive.NotGradable(reason)
-        row, data, feedback = one_submission.grade_entry_data(entry, 0, ctx, digest=payload["digest"], stage=stage)
+        # workers share a machine without knowing each other: each leases a CPU of its own
+        row, data, feedback = one_submission.grade_entry_data(entry, 0, ctx, lease_cpu_slot(),
+                                                              digest=payload["digest"], stage=stage)
     finally:
         remove_tree(str(unpacked))
     return {"row": row, "results": data, "feedback": feedback}

@@ -75,7 +75,7 @@ def _by_wall_clock_first(incidents) -> list[tuple[str, str]]:
 
 def grade_entry(entry: archive.Entry, slot: int, ctx: Context) -> dict:
     """Grade one submission in the sandbox; write its results.json and feedback.md; its row."""
-    row, data, feedback = grade_entry_data(entry, slot, ctx)
+    row, data, feedback = grade_entry_data(entry, slot, ctx, cpu_slot=slot)
     write_outputs(ctx.options.outdir, entry.id, data, feedback)
     return row
 
@@ -89,8 +89,10 @@ def write_outputs(outdir: Path, sid: str, data: dict, feedback: dict) -> None:
         write_text(text, out / name)
 
 
-def grade_entry_data(entry: archive.Entry, slot: int, ctx: Context, digest: str | None = None, stage=None):
+def grade_entry_data(entry: archive.Entry, slot: int, ctx: Context, cpu_slot: int | None,
+                     digest: str | None = None, stage=None):
     """Grade one submission in the sandbox: (gradebook row, results.json data, {feedback file: text}).
+    ``cpu_slot``: the CPU its grading is pinned to (launch.pin_to_one_cpu).
 
     Writes nothing outside ``ctx.work_root``, so it runs the same on a cluster worker
     (grader.cluster), where ``digest`` is the one computed from the original entry and ``stage``
@@ -115,7 +117,7 @@ def grade_entry_data(entry: archive.Entry, slot: int, ctx: Context, digest: str 
         session = RemoteSubmission(folder, ctx.framework, Limits(memory_mb=ctx.options.memory_mb),
                                    budget=ctx.options.timeout, slot=slot, private_roots=ctx.private_roots,
                                    parent_dir=ctx.work_root, wall_budget=ctx.options.wall_budget,
-                                   os_sandbox=ctx.options.os_sandbox, cpu_slot=slot)
+                                   os_sandbox=ctx.options.os_sandbox, cpu_slot=cpu_slot)
         try:
             try:
                 submission = session.start()

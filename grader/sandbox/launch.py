@@ -228,6 +228,40 @@ def pin_to_one_cpu(slot: int | None = None) -> set[int] | None:
         return None
 
 
+CPU_LEASE_DIR = Path(tempfile.gettempdir()) / "massspring-cpus"
+_held_cpu: list[int] = []  # [slot, lock fd] once leased; the lock goes when this process ends
+
+
+def lease_cpu_slot() -> int | None:
+    """A slot for pin_to_one_cpu that no other process on this machine holds, kept for this
+    process's life: a lock file per CPU, claimed with flock, which the OS drops when the
+    process exits. For graders that do not know each other, such as the dask workers of one
+    machine, which would otherwise all pin to slot 0. None (pin to the CPU it runs on) when
+    every CPU is held or the locks cannot be made."""
+    import fcntl
+
+    if _held_cpu:
+        return _held_cpu[0]
+    try:
+        CPU_LEASE_DIR.mkdir(mode=0o700, exist_ok=True)
+        count = len(os.sched_getaffinity(0))
+    except (OSError, AttributeError):
+        return None
+    for slot in range(count):
+        try:
+            fd = os.open(CPU_LEASE_DIR / f"{slot}.lock", os.O_CREAT | os.O_RDWR, 0o600)
+        except OSError:
+            return None
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            os.close(fd)
+            continue
+        _held_cpu[:] = [slot, fd]
+        return slot
+    return None
+
+
 def _current_cpu() -> int:
     """The CPU this thread last ran on (field 39 of /proc/thread-self/stat)."""
     with open("/proc/thread-self/stat", "rb") as f:

@@ -20,29 +20,7 @@ CLASS = ("correct", "spring_sign_flipped", "drag_sign_flipped", "syntax_error")
 def cluster():
     with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None,
                                   worker_dashboard_address=None) as local:
-        with distributed.Client(local) as client:
-            own_cpus(client)
         yield local
-
-
-def own_cpus(client):
-    """Give each worker process a CPU of its own, as two machines would have: a worker grades on
-    the first CPU it is allowed (slot 0, grader.sandbox.launch.pin_to_one_cpu), so the two workers of
-    a LocalCluster would otherwise take turns on one core. Limits are CPU time: no grade changes."""
-    import os
-
-    def only(cpu):
-        for thread in os.listdir("/proc/self/task"):  # the threads it has; later ones inherit
-            try:
-                os.sched_setaffinity(int(thread), {cpu})
-            except OSError:  # a thread that has ended since
-                pass
-
-    if not hasattr(os, "sched_setaffinity"):
-        return
-    cpus = sorted(os.sched_getaffinity(0))
-    for i, worker in enumerate(sorted(client.scheduler_info()["workers"])):
-        client.run(only, cpus[i % len(cpus)], workers=[worker])
 
 
 @pytest.fixture(scope="module")
@@ -79,6 +57,23 @@ def test_the_outputs_are_written_here_as_in_local_mode(graded):
             assert untimed((remote / name).read_text()) == untimed((local / name).read_text()), (sid, name)
         assert json.loads((remote / "results.json").read_text())["extra_data"]["status"] == read_book(
             graded["root"] / "cluster")[sid]["status"]
+
+
+def test_each_worker_grades_on_a_cpu_of_its_own(graded):
+    """Two workers of one machine do not know each other; each leases its own CPU slot (a lock
+    per CPU), where they once both pinned to slot 0 and took turns on one core."""
+    import os
+
+    from massspring.grader.sandbox import launch
+
+    if len(os.sched_getaffinity(0)) < 2:
+        pytest.skip("one CPU: nothing to share out")
+    def leased():  # by the gradings this worker ran (the fixture's batch graded on both)
+        return launch._held_cpu[0] if launch._held_cpu else None
+
+    with distributed.Client(graded["address"]) as client:
+        slots = client.run(leased)
+    assert len(slots) == 2 and None not in slots.values() and len(set(slots.values())) == 2, slots
 
 
 def test_resume_and_only_through_the_cluster(graded):
@@ -147,7 +142,6 @@ def batch_disturbed(graded, tmp_path, disturb, zipped=()):
     out = tmp_path / "out"
     with distributed.Client(graded["address"]) as client:
         client.wait_for_workers(2, timeout=120)  # a worker killed by an earlier test is back
-        own_cpus(client)  # the nanny started it with every CPU again
     cmd = [sys.executable, "-m", "massspring.reference.cli", "batch", str(klass), "-o", str(out), "--scenes",
            str(graded["scenes"]), "--cluster", graded["address"], "--no-progress"]
     process = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
