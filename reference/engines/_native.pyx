@@ -36,13 +36,80 @@ cdef void _add_pairs(const double[::1] x, const double[::1] v, const long long[:
         grad[j + 1] -= gy
 
 
+cdef extern from *:
+    """
+    /* The springs into grad as _add_pairs does them (the same numbers, bit for bit), in passes:
+       the gathers; the lengths and coefficients, a loop with no branch and no gather that the
+       compiler turns into packed square roots and divisions; the scatter. target_clones builds it
+       twice, for AVX2 and for any x86-64, and the loader picks one for the CPU (packed AVX2 square
+       roots took 0.9 x the one-loop step's time; baseline SSE2 ones saved nothing). Both give the
+       same bits: IEEE square roots and divisions are exact, and nothing is fused
+       (-ffp-contract=off). A spring of zero rest length gets _add_pairs's coefficient again in
+       the scatter (k - 0 / l is NaN at l = 0). */
+    #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+    __attribute__((target_clones("avx2", "default")))
+    #endif
+    static void massspring_add_springs(const double *restrict x, const double *restrict v,
+            const long long *restrict ends, Py_ssize_t n, const double *restrict k,
+            const double *restrict k_l0, const double *restrict b, const unsigned char *restrict zero,
+            int damped, double *restrict grad, double *restrict dx, double *restrict dy,
+            double *restrict dvx, double *restrict dvy, double *restrict c)
+    {
+        Py_ssize_t s, i, j;
+        double l, ll, cs, gx, gy;
+        for (s = 0; s < n; s++) {
+            i = 2 * ends[2 * s]; j = 2 * ends[2 * s + 1];
+            dx[s] = x[i] - x[j];
+            dy[s] = x[i + 1] - x[j + 1];
+        }
+        if (damped) {
+            for (s = 0; s < n; s++) {
+                i = 2 * ends[2 * s]; j = 2 * ends[2 * s + 1];
+                dvx[s] = v[i] - v[j];
+                dvy[s] = v[i + 1] - v[j + 1];
+            }
+            for (s = 0; s < n; s++) {
+                l = sqrt(dx[s] * dx[s] + dy[s] * dy[s]);
+                c[s] = (k[s] - k_l0[s] / l) + (dx[s] * dvx[s] + dy[s] * dvy[s]) * b[s] / (l * l);
+            }
+        } else {
+            for (s = 0; s < n; s++)
+                c[s] = k[s] - k_l0[s] / sqrt(dx[s] * dx[s] + dy[s] * dy[s]);
+        }
+        for (s = 0; s < n; s++) {
+            i = 2 * ends[2 * s]; j = 2 * ends[2 * s + 1];
+            cs = c[s];
+            if (zero[s]) {
+                cs = k[s];
+                l = sqrt(dx[s] * dx[s] + dy[s] * dy[s]);
+                ll = l * l;
+                if (damped && ll != 0.0)
+                    cs += (dx[s] * dvx[s] + dy[s] * dvy[s]) * b[s] / ll;
+            }
+            gx = dx[s] * cs;
+            gy = dy[s] * cs;
+            grad[i] += gx;
+            grad[i + 1] += gy;
+            grad[j] -= gx;
+            grad[j + 1] -= gy;
+        }
+    }
+    """
+    void massspring_add_springs(const double *x, const double *v, const long long *ends, Py_ssize_t n,
+                                const double *k, const double *k_l0, const double *b,
+                                const unsigned char *zero, int damped, double *grad, double *dx,
+                                double *dy, double *dvx, double *dvy, double *c) noexcept nogil
+
+
 def advance(double[::1] x, double[::1] v, long steps, double dt, bint symplectic,
             const double[::1] inverse_mass, const unsigned char[::1] free,
             const long long[:, ::1] springs, const double[::1] k, const double[::1] k_l0, const double[::1] b,
             const unsigned char[::1] zero, bint damped, bint spring_hypot,
             const long long[:, ::1] pairs, const double[::1] gmm, bint pair_hypot,
-            const double[::1] gravity, double drag, double[::1] grad):
-    """``steps`` steps; ``gravity``: the summed m (fx, fy) per state entry; ``drag``: the summed b."""
+            const double[::1] gravity, double drag, double[::1] grad,
+            double[::1] dx, double[::1] dy, double[::1] dvx, double[::1] dvy, double[::1] c):
+    """``steps`` steps; ``gravity``: the summed m (fx, fy) per state entry; ``drag``: the summed b;
+    ``dx`` to ``c``: massspring_add_springs's buffers, one entry per spring."""
     cdef Py_ssize_t n2 = x.shape[0], a
     cdef long step
     cdef double g
@@ -50,8 +117,11 @@ def advance(double[::1] x, double[::1] v, long steps, double dt, bint symplectic
         for step in range(steps):
             for a in range(n2):
                 grad[a] = -gravity[a]
-            if springs.shape[0]:
-                _add_pairs(x, v, springs, k, k_l0, b, zero, damped, True, spring_hypot, grad)
+            if springs.shape[0] and spring_hypot:
+                _add_pairs(x, v, springs, k, k_l0, b, zero, damped, True, True, grad)
+            elif springs.shape[0]:
+                massspring_add_springs(&x[0], &v[0], &springs[0, 0], springs.shape[0], &k[0], &k_l0[0],
+                                       &b[0], &zero[0], damped, &grad[0], &dx[0], &dy[0], &dvx[0], &dvy[0], &c[0])
             if pairs.shape[0]:
                 _add_pairs(x, v, pairs, gmm, gmm, gmm, zero, False, False, pair_hypot, grad)
             for a in range(n2):

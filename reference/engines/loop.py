@@ -1,8 +1,9 @@
 """What the compiled engines (numba, native) share: a kernel that runs whole steps in one loop.
 
-A step is three passes: the gradient starts as minus simple gravity's m (fx, fy); one pass
-over the springs (and gravitational pairs) computes each push in registers and adds it to both
-ends at once; one over the state entries adds drag and integrates. Sums round in another order
+A step: the gradient starts as minus simple gravity's m (fx, fy); the springs' differences are
+gathered, their coefficients computed in a loop of packed square roots and divisions, and each
+push added to both ends (scenes small enough for hypot, and gravitational pairs, do all three
+in one loop); one pass over the state entries adds drag and integrates. Sums round in another order
 than the numpy path's (which adds every i-side push before any j-side one), so results agree
 with it to rounding, far below the oracle's 1e-10.
 """
@@ -32,7 +33,8 @@ class LoopStepper:
                       table.spring_ends.astype(np.int64), table.k, table.k_l0, table.b,
                       (table.l0 == 0).astype(np.uint8), table.damped, s <= HYPOT_PAIRS,
                       table.pair_ends.astype(np.int64), table.gmm, p <= HYPOT_PAIRS,
-                      np.ascontiguousarray(gravity, dtype=np.float64), float(sum(table.drag)), np.empty(n2))
+                      np.ascontiguousarray(gravity, dtype=np.float64), float(sum(table.drag)), np.empty(n2),
+                      *(np.empty(s) for _ in range(5)))  # the springs' dx, dy, dvx, dvy and coefficients
 
     def step(self, scene, dt: float) -> None:
         self.advance(scene, dt, 1)

@@ -105,6 +105,34 @@ def test_one_spring_step_by_hand(engine):
     np.testing.assert_allclose(scene.v, [0.15, 0, -0.15, 0], atol=1e-15)
 
 
+def test_zero_rest_length_springs_above_the_hypot_size():
+    """More than HYPOT_PAIRS springs, so the compiled engines take their packed-square-root pass:
+    springs of rest length 0 (one of them with both ends on the same spot, l = 0, where the
+    packed k - 0 / l is NaN) must still push as SpringForce does: k d, and nothing at l = 0."""
+    from massspring.reference.engines.floats import HYPOT_PAIRS
+
+    n = HYPOT_PAIRS + 10
+    lines = [particle(px=0.1 * p, py=0.01 * (p % 3), vx=0.01 * (p % 5)) for p in range(n)]
+    lines.append(particle(px=0.1 * (n - 1), py=0.01 * ((n - 1) % 3)))  # on top of particle n - 1
+    edges = [(p, p + 1) for p in range(n - 1)] + [(n - 1, n)]
+    lines += [f'<edge i="{i}" j="{j}"/>' for i, j in edges]
+    lines += [f'<springforce edge="{e}" k="10" l0="{0 if e % 4 == 0 or e == n - 1 else 0.1}" b="0.3"/>'
+              for e in range(len(edges))]
+    scene, integrator = scene_of(*lines, integrator="symplectic-euler", dt=0.001)
+    assert force_table(scene).springs > HYPOT_PAIRS
+    x0, v0 = scene.x.copy(), scene.v.copy()
+    integrator.step(scene, 0.001)
+    expected_x, expected_v = scene.x.copy(), scene.v.copy()
+    for engine in ENGINES:
+        scene.x[:], scene.v[:] = x0, v0
+        stepper_for(engine, scene, "symplectic-euler", integrator).step(scene, 0.001)
+        assert np.isfinite(scene.v).all(), engine
+        assert residual(scene.x, expected_x) <= STEP_TOLERANCE and residual(scene.v, expected_v) <= STEP_TOLERANCE, engine
+        # by hand: particle n's only spring has l0 = 0 and l = 0, so its push k d is 0 and its
+        # damping is left out (SpringForce: no direction to damp along); nothing else acts on it
+        assert scene.v[2 * n:].tolist() == [0.0, 0.0], engine
+
+
 def test_a_student_class_keeps_the_numpy_path():
     class StudentSpring(SpringForce):  # a swapped-in class, even one that behaves like the reference
         pass
