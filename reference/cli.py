@@ -89,12 +89,16 @@ def _run_simulate(args) -> int:
     return 0
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only_simulate: bool = False) -> argparse.ArgumentParser:
+    """Every command's parser; with ``only_simulate``, simulate's alone (the others' modules and
+    options cost about 20 ms of every simulate's start-up, a tenth of a cloth's before its first step)."""
     parser = argparse.ArgumentParser(
         prog="massspring",
         description="Reference mass-spring simulator and grader for the course's FOSSSim milestone.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     _simulate_parser(sub)
+    if only_simulate:
+        return parser
     for name in COMMAND_MODULES:
         try:
             module = importlib.import_module(name)
@@ -109,7 +113,8 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     from massspring.reference.trajectory import TrajectoryError
 
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else argv
+    parser = build_parser(only_simulate=argv[:1] == ["simulate"])
     args = parser.parse_args(argv)
     if not getattr(args, "run", None):
         parser.print_help()

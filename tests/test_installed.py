@@ -192,6 +192,9 @@ def test_a_tiny_scene_runs_without_importing_numpy_or_lxml(installed, tmp_path):
     imported = {line.split("|")[-1].strip() for line in done.stderr.splitlines() if line.startswith("import time:")}
     assert "massspring.reference.tiny_run" in imported  # the check below can see what was imported
     assert not {"numpy", "lxml", "lxml.etree"} & imported
+    # nor the other commands' modules: simulate builds its own parser alone
+    assert not {name for name in imported if name.startswith(("massspring.grader", "massspring.reference.render",
+                                                                "massspring.reference.bench"))}
 
 
 def test_the_pytest_plugin_is_found_through_its_entry_point(installed):

@@ -236,6 +236,9 @@ def section_process(rounds: int) -> None:
     print()
 
 
+SIMULATE_PARSER = "from massspring.reference.cli import build_parser; build_parser(only_simulate=True)"
+
+
 def section_startup(rounds: int) -> None:
     from massspring.reference.cloth import cloth_xml
     from massspring.reference.scene_file import load_scene
@@ -243,13 +246,12 @@ def section_startup(rounds: int) -> None:
     print(f"3. start-up (median of {rounds} processes) and parsing (in process, median of {rounds})")
     probes = [("python -c pass", "pass"), ("import numpy", "import numpy"),
               ("import lxml.etree", "import lxml.etree"),
-              ("massspring command line (imports + parser)",
+              ("massspring command line (imports + every command's parser)",
                "from massspring.reference.cli import build_parser; build_parser()"),
-              ("... and simulate's imports", "from massspring.reference.cli import build_parser; build_parser(); "
-               "import massspring.reference.simulation, massspring.reference.trajectory, "
-               "massspring.reference.summary, massspring.reference.progress"),
-              ("... a tiny run's imports instead (no numpy)", "from massspring.reference.cli import build_parser; "
-               "build_parser(); import massspring.reference.tiny_run")]
+              ("simulate's command line (imports + its parser alone)", SIMULATE_PARSER),
+              ("... and simulate's imports", SIMULATE_PARSER + "; import massspring.reference.simulation, "
+               "massspring.reference.trajectory, massspring.reference.summary, massspring.reference.progress"),
+              ("... a tiny run's imports instead (no numpy)", SIMULATE_PARSER + "; import massspring.reference.tiny_run")]
     from massspring.reference.engines.select import numba_available
     if numba_available():
         probes.append(("import numba", "import numba"))
