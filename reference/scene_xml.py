@@ -101,6 +101,20 @@ class Collector:
         return self
 
 
+class FlatCollector(Collector):
+    """Collector for a file whose only end tag is the root's, so every other element closes
+    itself and none can be nested: its target has no ``end`` (lxml then calls none) and no
+    depth to keep, about 11 ms of a cloth's 86 ms parse."""
+
+    end = None  # lxml asks the target for end; None: it has none
+
+    def start(self, tag, attrib):
+        if self.root is None:
+            self.root = tag
+        else:
+            self.groups.setdefault(tag, []).append(attrib)
+
+
 def read_bytes(path: str) -> bytes:
     """The scene file's bytes, or a SceneError saying why they cannot be read."""
     try:
@@ -120,7 +134,10 @@ def collect(data: bytes, path: str) -> Collector:
 
     if not data.strip():
         raise SceneError(f"{path}: the scene file is empty; expected XML with a <scene> root element")
-    collector = Collector()
+    # one "</", the root's, and no entity (whose value may hold "&#60;/a>", an end tag once it is
+    # used): no element can be nested in another
+    flat = data.count(b"</") == 1 and b"<!ENTITY" not in data
+    collector = FlatCollector() if flat else Collector()
     parser = etree.XMLParser(target=collector, **parser_options())
     try:
         etree.fromstring(data, parser)

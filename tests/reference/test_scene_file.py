@@ -8,7 +8,7 @@ import pytest
 
 from massspring.reference.scene_file import SceneError, load_scene, parse_scene, steps_for
 
-from ._helpers import BAD_SCENES, DURATION, INTEGRATOR, particle, scene_text, spec_of
+from ._helpers import ASSETS, BAD_SCENES, DURATION, INTEGRATOR, particle, scene_text, spec_of
 
 DEFAULT_PARTICLE_COLOR = (0.651, 0.294, 0.0)  # FOSSSIM.md
 DEFAULT_EDGE_COLOR = (0.0, 0.388, 0.388)
@@ -205,6 +205,30 @@ def test_nested_element_is_a_warning():
     spec = spec_of('<particle m="1" px="0" py="0" vx="0" vy="0" fixed="0"><edge i="0" j="0"/></particle>')
     assert len(spec.warnings) == 1 and "<edge>" in spec.warnings[0]
     assert len(spec.edges) == 0
+
+
+def test_an_element_nested_through_an_entity_is_still_a_warning():
+    # "&#60;" in an entity's value becomes "<" when the entity is used: the file's only "</" is
+    # the root's, yet an element is nested (so scene_xml reads it with the depth-keeping Collector)
+    nested = ("&#60;particle m='1' px='0' py='0' vx='0' vy='0' fixed='0'>&#60;edge i='0' j='0'/>"
+              "&#60;/particle>")
+    text = f'<!DOCTYPE scene [<!ENTITY e "{nested}">]>\n' + scene_text("&e;")
+    assert text.count("</") == 1
+    spec = parse_scene(text.encode(), "entity.xml")
+    assert len(spec.warnings) == 1 and "<edge>" in spec.warnings[0] and len(spec.edges) == 0
+
+
+@pytest.mark.parametrize("path", sorted(ASSETS.rglob("*.xml")), ids=lambda p: p.name)
+def test_self_closing_scenes_collect_as_with_the_depth_collector(path):
+    from lxml import etree
+
+    from massspring.reference.scene_xml import Collector, collect, parser_options
+
+    data = path.read_bytes()
+    expected = Collector()
+    etree.fromstring(data, etree.XMLParser(target=expected, **parser_options()))
+    got = collect(data, str(path))
+    assert (got.root, got.groups, got.nested) == (expected.root, expected.groups, expected.nested)
 
 
 def test_repeated_once_only_element_warns_and_the_last_wins():
