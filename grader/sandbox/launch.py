@@ -53,6 +53,20 @@ def is_root() -> bool:
     return hasattr(os, "geteuid") and os.geteuid() == 0
 
 
+def claim(lock: Path) -> int | None:
+    """An open descriptor holding an exclusive flock on ``lock`` (made if need be), or None if
+    another process holds it; the OS drops the lock when the descriptor's process ends."""
+    import fcntl
+
+    fd = os.open(lock, os.O_CREAT | os.O_RDWR, 0o600)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        os.close(fd)
+        return None
+    return fd
+
+
 class UserLease:
     """A user id of its own for one submission's workers, held until ``release``.
 
@@ -64,7 +78,6 @@ class UserLease:
     """
 
     def __init__(self):
-        import fcntl
         import random
 
         LEASE_DIR.mkdir(mode=0o700, exist_ok=True)
@@ -72,11 +85,8 @@ class UserLease:
         pick = random.SystemRandom()
         for _ in range(200):
             uid = pick.randrange(SANDBOX_UIDS.start, SANDBOX_UIDS.stop)
-            fd = os.open(LEASE_DIR / f"{uid}.lock", os.O_CREAT | os.O_RDWR, 0o600)
-            try:
-                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except OSError:
-                os.close(fd)
+            fd = claim(LEASE_DIR / f"{uid}.lock")
+            if fd is None:
                 continue
             self.uid, self._fd = uid, fd
             kill_user(uid)  # leftovers of a grader that was killed while holding it
@@ -238,8 +248,6 @@ def lease_cpu_slot() -> int | None:
     process exits. For graders that do not know each other, such as the dask workers of one
     machine, which would otherwise all pin to slot 0. None (pin to the CPU it runs on) when
     every CPU is held or the locks cannot be made."""
-    import fcntl
-
     if _held_cpu:
         return _held_cpu[0]
     try:
@@ -249,16 +257,12 @@ def lease_cpu_slot() -> int | None:
         return None
     for slot in range(count):
         try:
-            fd = os.open(CPU_LEASE_DIR / f"{slot}.lock", os.O_CREAT | os.O_RDWR, 0o600)
-        except OSError:
+            fd = claim(CPU_LEASE_DIR / f"{slot}.lock")
+        except OSError:  # the lock cannot be made (another user's folder)
             return None
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            os.close(fd)
-            continue
-        _held_cpu[:] = [slot, fd]
-        return slot
+        if fd is not None:
+            _held_cpu[:] = [slot, fd]
+            return slot
     return None
 
 
