@@ -40,65 +40,68 @@ cdef extern from *:
     """
     /* The springs into grad as _add_pairs does them (the same numbers, bit for bit), in passes:
        the gathers; the lengths and coefficients, a loop with no branch and no gather that the
-       compiler turns into packed square roots and divisions; the scatter. target_clones builds it
-       twice, for AVX2 and for any x86-64, and the loader picks one for the CPU (packed AVX2 square
-       roots took 0.9 x the one-loop step's time; baseline SSE2 ones saved nothing). Both give the
-       same bits: IEEE square roots and divisions are exact, and nothing is fused
-       (-ffp-contract=off). A spring of zero rest length gets _add_pairs's coefficient again in
-       the scatter (k - 0 / l is NaN at l = 0). */
+       compiler turns into packed square roots and divisions; the scatter. d and dv hold each
+       spring's (dx, dy) and (dvx, dvy) side by side, so the gathers and the scatter subtract
+       and add each (x, y) pair in one packed operation (the scatter's loads come before its
+       stores so that GCC sees the pairs): 0.7 x the time of separate dx and dy arrays.
+       target_clones builds it twice, for AVX2 and for any x86-64, and the loader picks one for
+       the CPU (packed AVX2 square roots took 0.9 x the one-loop step's time; baseline SSE2 ones
+       saved nothing). Every build gives the same bits: IEEE operations are exact whether packed
+       or not, and nothing is fused (-ffp-contract=off). A spring of zero rest length gets
+       _add_pairs's coefficient again in the scatter (k - 0 / l is NaN at l = 0). */
     #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
     __attribute__((target_clones("avx2", "default")))
     #endif
     static void massspring_add_springs(const double *restrict x, const double *restrict v,
             const long long *restrict ends, Py_ssize_t n, const double *restrict k,
             const double *restrict k_l0, const double *restrict b, const unsigned char *restrict zero,
-            int damped, double *restrict grad, double *restrict dx, double *restrict dy,
-            double *restrict dvx, double *restrict dvy, double *restrict c)
+            int damped, double *restrict grad, double *restrict d, double *restrict dv,
+            double *restrict c)
     {
         Py_ssize_t s, i, j;
-        double l, ll, cs, gx, gy;
+        double dx, dy, l, ll, cs, gx, gy, ix, iy, jx, jy;
         for (s = 0; s < n; s++) {
             i = 2 * ends[2 * s]; j = 2 * ends[2 * s + 1];
-            dx[s] = x[i] - x[j];
-            dy[s] = x[i + 1] - x[j + 1];
+            d[2 * s] = x[i] - x[j];
+            d[2 * s + 1] = x[i + 1] - x[j + 1];
+            if (damped) {
+                dv[2 * s] = v[i] - v[j];
+                dv[2 * s + 1] = v[i + 1] - v[j + 1];
+            }
         }
         if (damped) {
             for (s = 0; s < n; s++) {
-                i = 2 * ends[2 * s]; j = 2 * ends[2 * s + 1];
-                dvx[s] = v[i] - v[j];
-                dvy[s] = v[i + 1] - v[j + 1];
-            }
-            for (s = 0; s < n; s++) {
-                l = sqrt(dx[s] * dx[s] + dy[s] * dy[s]);
-                c[s] = (k[s] - k_l0[s] / l) + (dx[s] * dvx[s] + dy[s] * dvy[s]) * b[s] / (l * l);
+                dx = d[2 * s]; dy = d[2 * s + 1];
+                l = sqrt(dx * dx + dy * dy);
+                c[s] = (k[s] - k_l0[s] / l) + (dx * dv[2 * s] + dy * dv[2 * s + 1]) * b[s] / (l * l);
             }
         } else {
             for (s = 0; s < n; s++)
-                c[s] = k[s] - k_l0[s] / sqrt(dx[s] * dx[s] + dy[s] * dy[s]);
+                c[s] = k[s] - k_l0[s] / sqrt(d[2 * s] * d[2 * s] + d[2 * s + 1] * d[2 * s + 1]);
         }
         for (s = 0; s < n; s++) {
             i = 2 * ends[2 * s]; j = 2 * ends[2 * s + 1];
+            dx = d[2 * s]; dy = d[2 * s + 1];
             cs = c[s];
             if (zero[s]) {
                 cs = k[s];
-                l = sqrt(dx[s] * dx[s] + dy[s] * dy[s]);
+                l = sqrt(dx * dx + dy * dy);
                 ll = l * l;
                 if (damped && ll != 0.0)
-                    cs += (dx[s] * dvx[s] + dy[s] * dvy[s]) * b[s] / ll;
+                    cs += (dx * dv[2 * s] + dy * dv[2 * s + 1]) * b[s] / ll;
             }
-            gx = dx[s] * cs;
-            gy = dy[s] * cs;
-            grad[i] += gx;
-            grad[i + 1] += gy;
-            grad[j] -= gx;
-            grad[j + 1] -= gy;
+            gx = dx * cs; gy = dy * cs;
+            ix = grad[i] + gx; iy = grad[i + 1] + gy;
+            grad[i] = ix; grad[i + 1] = iy;
+            jx = grad[j] - gx; jy = grad[j + 1] - gy;
+            grad[j] = jx; grad[j + 1] = jy;
         }
     }
     """
     void massspring_add_springs(const double *x, const double *v, const long long *ends, Py_ssize_t n,
                                 const double *k, const double *k_l0, const double *b,
-                                const unsigned char *zero, int damped, double *grad, double *dx,
-                                double *dy, double *dvx, double *dvy, double *c) noexcept nogil
+                                const unsigned char *zero, int damped, double *grad, double *d,
+                                double *dv, double *c) noexcept nogil
 
 
 def advance(double[::1] x, double[::1] v, long steps, double dt, bint symplectic,
@@ -107,9 +110,9 @@ def advance(double[::1] x, double[::1] v, long steps, double dt, bint symplectic
             const unsigned char[::1] zero, bint damped, bint spring_hypot,
             const long long[:, ::1] pairs, const double[::1] gmm, bint pair_hypot,
             const double[::1] gravity, double drag, double[::1] grad,
-            double[::1] dx, double[::1] dy, double[::1] dvx, double[::1] dvy, double[::1] c):
+            double[::1] d, double[::1] dv, double[::1] c):
     """``steps`` steps; ``gravity``: the summed m (fx, fy) per state entry; ``drag``: the summed b;
-    ``dx`` to ``c``: massspring_add_springs's buffers, one entry per spring."""
+    ``d``, ``dv``, ``c``: massspring_add_springs's buffers, two entries per spring, two, one."""
     cdef Py_ssize_t n2 = x.shape[0], a
     cdef long step
     cdef double g
@@ -121,7 +124,7 @@ def advance(double[::1] x, double[::1] v, long steps, double dt, bint symplectic
                 _add_pairs(x, v, springs, k, k_l0, b, zero, damped, True, True, grad)
             elif springs.shape[0]:
                 massspring_add_springs(&x[0], &v[0], &springs[0, 0], springs.shape[0], &k[0], &k_l0[0],
-                                       &b[0], &zero[0], damped, &grad[0], &dx[0], &dy[0], &dvx[0], &dvy[0], &c[0])
+                                       &b[0], &zero[0], damped, &grad[0], &d[0], &dv[0], &c[0])
             if pairs.shape[0]:
                 _add_pairs(x, v, pairs, gmm, gmm, gmm, zero, False, False, pair_hypot, grad)
             for a in range(n2):

@@ -38,46 +38,48 @@ def _add_pairs(x, v, ends, k, k_l0, b, zero, damped, spring, hypot, grad):
 
 
 @njit(cache=True, error_model="numpy")
-def _add_springs(x, v, ends, k, k_l0, b, zero, damped, grad, dx, dy, dvx, dvy, c):
+def _add_springs(x, v, ends, k, k_l0, b, zero, damped, grad, d, dv, c):
     """_native.pyx's massspring_add_springs: the springs into grad as _add_pairs does them (the
-    same numbers, bit for bit), in passes, the middle one packed square roots and divisions."""
+    same numbers, bit for bit), in passes, the middle one packed square roots and divisions;
+    d and dv hold each spring's (dx, dy) and (dvx, dvy) side by side."""
     n = ends.shape[0]
     for s in range(n):
         i, j = 2 * ends[s, 0], 2 * ends[s, 1]
-        dx[s] = x[i] - x[j]
-        dy[s] = x[i + 1] - x[j + 1]
+        d[2 * s] = x[i] - x[j]
+        d[2 * s + 1] = x[i + 1] - x[j + 1]
+        if damped:
+            dv[2 * s] = v[i] - v[j]
+            dv[2 * s + 1] = v[i + 1] - v[j + 1]
     if damped:
         for s in range(n):
-            i, j = 2 * ends[s, 0], 2 * ends[s, 1]
-            dvx[s] = v[i] - v[j]
-            dvy[s] = v[i + 1] - v[j + 1]
-        for s in range(n):
-            l = math.sqrt(dx[s] * dx[s] + dy[s] * dy[s])
-            c[s] = (k[s] - k_l0[s] / l) + (dx[s] * dvx[s] + dy[s] * dvy[s]) * b[s] / (l * l)
+            dx, dy = d[2 * s], d[2 * s + 1]
+            l = math.sqrt(dx * dx + dy * dy)
+            c[s] = (k[s] - k_l0[s] / l) + (dx * dv[2 * s] + dy * dv[2 * s + 1]) * b[s] / (l * l)
     else:
         for s in range(n):
-            c[s] = k[s] - k_l0[s] / math.sqrt(dx[s] * dx[s] + dy[s] * dy[s])
+            c[s] = k[s] - k_l0[s] / math.sqrt(d[2 * s] * d[2 * s] + d[2 * s + 1] * d[2 * s + 1])
     for s in range(n):
         i, j = 2 * ends[s, 0], 2 * ends[s, 1]
+        dx, dy = d[2 * s], d[2 * s + 1]
         cs = c[s]
         if zero[s]:
             cs = k[s]
-            l = math.sqrt(dx[s] * dx[s] + dy[s] * dy[s])
+            l = math.sqrt(dx * dx + dy * dy)
             ll = l * l
             if damped and ll != 0.0:
-                cs += (dx[s] * dvx[s] + dy[s] * dvy[s]) * b[s] / ll
-        gx, gy = dx[s] * cs, dy[s] * cs
-        grad[i] += gx
-        grad[i + 1] += gy
-        grad[j] -= gx
-        grad[j + 1] -= gy
+                cs += (dx * dv[2 * s] + dy * dv[2 * s + 1]) * b[s] / ll
+        gx, gy = dx * cs, dy * cs
+        ix, iy = grad[i] + gx, grad[i + 1] + gy
+        grad[i], grad[i + 1] = ix, iy
+        jx, jy = grad[j] - gx, grad[j + 1] - gy
+        grad[j], grad[j + 1] = jx, jy
 
 
 @njit(cache=True, error_model="numpy")
 def _advance(x, v, steps, dt, symplectic, inverse_mass, free, springs, k, k_l0, b, zero, damped, spring_hypot,
-             pairs, gmm, pair_hypot, gravity, drag, grad, dx, dy, dvx, dvy, c):
+             pairs, gmm, pair_hypot, gravity, drag, grad, d, dv, c):
     """``steps`` steps; ``gravity``: the summed m (fx, fy) per state entry; ``drag``: the summed b;
-    ``dx`` to ``c``: _add_springs's buffers, one entry per spring."""
+    ``d``, ``dv``, ``c``: _add_springs's buffers, two entries per spring, two, one."""
     n2 = x.shape[0]
     for _ in range(steps):
         for a in range(n2):
@@ -85,7 +87,7 @@ def _advance(x, v, steps, dt, symplectic, inverse_mass, free, springs, k, k_l0, 
         if springs.shape[0] and spring_hypot:
             _add_pairs(x, v, springs, k, k_l0, b, zero, damped, True, True, grad)
         elif springs.shape[0]:
-            _add_springs(x, v, springs, k, k_l0, b, zero, damped, grad, dx, dy, dvx, dvy, c)
+            _add_springs(x, v, springs, k, k_l0, b, zero, damped, grad, d, dv, c)
         if pairs.shape[0]:
             _add_pairs(x, v, pairs, gmm, gmm, gmm, zero, False, False, pair_hypot, grad)
         for a in range(n2):

@@ -34,7 +34,7 @@ class LoopStepper:
                       (table.l0 == 0).astype(np.uint8), table.damped, s <= HYPOT_PAIRS,
                       table.pair_ends.astype(np.int64), table.gmm, p <= HYPOT_PAIRS,
                       np.ascontiguousarray(gravity, dtype=np.float64), float(sum(table.drag)), np.empty(n2),
-                      *(np.empty(s) for _ in range(5)))  # the springs' dx, dy, dvx, dvy and coefficients
+                      np.empty(2 * s), np.empty(2 * s), np.empty(s))  # the springs' (dx, dy), (dvx, dvy), coefficients
 
     def step(self, scene, dt: float) -> None:
         self.advance(scene, dt, 1)
