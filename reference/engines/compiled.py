@@ -76,13 +76,32 @@ def _add_springs(x, v, ends, k, k_l0, b, zero, damped, grad, d, dv, c):
 
 
 @njit(cache=True, error_model="numpy")
-def _advance(x, v, steps, dt, symplectic, inverse_mass, free, springs, k, k_l0, b, zero, damped, spring_hypot,
-             pairs, gmm, pair_hypot, gravity, drag, grad, d, dv, c):
+def _integrate(x, v, grad, inverse_mass, drag, dt, symplectic, fixed, held):
+    """_native.pyx's massspring_integrate: every position moves, a fixed entry's is put back."""
+    for f in range(fixed.shape[0]):
+        held[f] = x[fixed[f]]
+    if symplectic:
+        for a in range(x.shape[0]):
+            g = grad[a] + drag * v[a]
+            v[a] += g * inverse_mass[a] * -dt
+            x[a] += v[a] * dt
+    else:
+        for a in range(x.shape[0]):
+            g = grad[a] + drag * v[a]
+            x[a] += v[a] * dt
+            v[a] += g * inverse_mass[a] * -dt
+    for f in range(fixed.shape[0]):
+        x[fixed[f]] = held[f]
+
+
+@njit(cache=True, error_model="numpy")
+def _advance(x, v, steps, dt, symplectic, inverse_mass, fixed, springs, k, k_l0, b, zero, damped, spring_hypot,
+             pairs, gmm, pair_hypot, gravity, drag, grad, d, dv, c, held):
     """``steps`` steps; ``gravity``: the summed m (fx, fy) per state entry; ``drag``: the summed b;
-    ``d``, ``dv``, ``c``: _add_springs's buffers, two entries per spring, two, one."""
-    n2 = x.shape[0]
+    ``d``, ``dv``, ``c``: _add_springs's buffers, two entries per spring, two, one; ``fixed``: the
+    fixed state entries, ``held``: one entry for each."""
     for _ in range(steps):
-        for a in range(n2):
+        for a in range(x.shape[0]):
             grad[a] = -gravity[a]
         if springs.shape[0] and spring_hypot:
             _add_pairs(x, v, springs, k, k_l0, b, zero, damped, True, True, grad)
@@ -90,16 +109,7 @@ def _advance(x, v, steps, dt, symplectic, inverse_mass, free, springs, k, k_l0, 
             _add_springs(x, v, springs, k, k_l0, b, zero, damped, grad, d, dv, c)
         if pairs.shape[0]:
             _add_pairs(x, v, pairs, gmm, gmm, gmm, zero, False, False, pair_hypot, grad)
-        for a in range(n2):
-            g = grad[a] + drag * v[a]
-            if symplectic:
-                v[a] += g * inverse_mass[a] * -dt
-                if free[a]:
-                    x[a] += v[a] * dt
-            else:
-                if free[a]:
-                    x[a] += v[a] * dt
-                v[a] += g * inverse_mass[a] * -dt
+        _integrate(x, v, grad, inverse_mass, drag, dt, symplectic, fixed, held)
 
 
 class CompiledStepper(LoopStepper):

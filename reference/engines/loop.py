@@ -25,16 +25,16 @@ class LoopStepper:
 
     def __init__(self, scene, table: ForceTable, integrator: str, fallback):
         n2 = len(scene.x)
-        free = np.ones(n2, dtype=np.uint8)
-        free[scene.fixed_dofs] = 0
+        fixed = np.ascontiguousarray(scene.fixed_dofs, dtype=np.int64)
         s, p = table.springs, table.pairs
         gravity = np.sum(table.gravity, axis=0) if table.gravity else np.zeros(n2)
-        self._args = (integrator == "symplectic-euler", scene.inverse_mass, free,
+        self._args = (integrator == "symplectic-euler", scene.inverse_mass, fixed,
                       table.spring_ends.astype(np.int64), table.k, table.k_l0, table.b,
                       (table.l0 == 0).astype(np.uint8), table.damped, s <= HYPOT_PAIRS,
                       table.pair_ends.astype(np.int64), table.gmm, p <= HYPOT_PAIRS,
                       np.ascontiguousarray(gravity, dtype=np.float64), float(sum(table.drag)), np.empty(n2),
-                      np.empty(2 * s), np.empty(2 * s), np.empty(s))  # the springs' (dx, dy), (dvx, dvy), coefficients
+                      np.empty(2 * s), np.empty(2 * s), np.empty(s),  # the springs' (dx, dy), (dvx, dvy), coefficients
+                      np.empty(len(fixed)))  # the fixed entries' positions, held while every one moves
 
     def step(self, scene, dt: float) -> None:
         self.advance(scene, dt, 1)

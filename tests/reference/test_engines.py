@@ -326,6 +326,25 @@ def test_native_unbuilt_says_how_to_get_it(monkeypatch):
     assert choose(scene, "symplectic-euler", 10, REFERENCE, False) in ("floats", "fused")
 
 
+@pytest.mark.parametrize("integrator", ["symplectic-euler", "explicit-euler"])
+@pytest.mark.parametrize("engine", ["numpy", *ENGINES])
+def test_a_fixed_particle_with_a_velocity_stays_put_to_the_bit(engine, integrator):
+    """The compiled engines move every position and put the fixed ones back: by hand, a fixed
+    particle never moves and, with no inverse mass, keeps its velocity."""
+    lines = [particle(px=-0.2, py=0.3, vx=0.5, vy=-0.25, fixed=1)]
+    lines += [particle(px=0.1 * p, py=0.01 * (p % 3)) for p in range(1, 80)]
+    lines += [f'<edge i="{p}" j="{p + 1}"/>' for p in range(79)]
+    lines += [f'<springforce edge="{e}" k="10" l0="0.1" b="0.3"/>' for e in range(79)]
+    lines += ['<simplegravity fx="0" fy="-9.81"/>', '<dragdamping b="0.2"/>']
+    scene, integrator_ = scene_of(*lines, integrator=integrator, dt=0.001)
+    stepper = stepper_for(engine, scene, integrator, integrator_) if engine != "numpy" else integrator_
+    for _ in range(50):
+        stepper.step(scene, 0.001)
+    assert scene.x[:2].tolist() == [-0.2, 0.3], engine
+    assert scene.v[:2].tolist() == [0.5, -0.25], engine
+    assert scene.x[3] != 0.01  # the free particles did move
+
+
 @pytest.mark.skipif(not os.environ.get("MASSSPRING_REQUIRE_NATIVE"), reason="only where the install must build it")
 def test_the_install_built_the_native_engine():
     assert native_available(), "the native engine did not build: is a C compiler installed?"
