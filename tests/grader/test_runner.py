@@ -80,7 +80,7 @@ def test_unedited_template_grades_cleanly_to_zero(runs):
     assert all("not implemented yet" in r.outcome.message for r in report.results)
 
 
-@pytest.mark.parametrize("folder,expected", corpus(crash=False))
+@pytest.mark.parametrize("folder,expected", list(corpus(crash=False)))
 def test_bug_costs_points_in_its_component(short_runs, folder, expected):
     """Only the broken component is graded here: the others are byte-identical to the correct
     solution (test_corpus checks that), which scores full marks. The checks expected to catch
