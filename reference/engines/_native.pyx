@@ -60,22 +60,25 @@ cdef extern from *:
     {
         Py_ssize_t s, i, j;
         double dx, dy, l, ll, cs, gx, gy, ix, iy, jx, jy;
-        for (s = 0; s < n; s++) {
-            i = 2 * ends[2 * s]; j = 2 * ends[2 * s + 1];
-            d[2 * s] = x[i] - x[j];
-            d[2 * s + 1] = x[i + 1] - x[j + 1];
-            if (damped) {
+        if (damped) {
+            for (s = 0; s < n; s++) {
+                i = 2 * ends[2 * s]; j = 2 * ends[2 * s + 1];
+                d[2 * s] = x[i] - x[j];
+                d[2 * s + 1] = x[i + 1] - x[j + 1];
                 dv[2 * s] = v[i] - v[j];
                 dv[2 * s + 1] = v[i + 1] - v[j + 1];
             }
-        }
-        if (damped) {
             for (s = 0; s < n; s++) {
                 dx = d[2 * s]; dy = d[2 * s + 1];
                 l = sqrt(dx * dx + dy * dy);
                 c[s] = (k[s] - k_l0[s] / l) + (dx * dv[2 * s] + dy * dv[2 * s + 1]) * b[s] / (l * l);
             }
         } else {
+            for (s = 0; s < n; s++) {
+                i = 2 * ends[2 * s]; j = 2 * ends[2 * s + 1];
+                d[2 * s] = x[i] - x[j];
+                d[2 * s + 1] = x[i + 1] - x[j + 1];
+            }
             for (s = 0; s < n; s++)
                 c[s] = k[s] - k_l0[s] / sqrt(d[2 * s] * d[2 * s] + d[2 * s + 1] * d[2 * s + 1]);
         }

@@ -43,13 +43,18 @@ def _add_springs(x, v, ends, k, k_l0, b, zero, damped, grad, d, dv, c):
     same numbers, bit for bit), in passes, the middle one packed square roots and divisions;
     d and dv hold each spring's (dx, dy) and (dvx, dvy) side by side."""
     n = ends.shape[0]
-    for s in range(n):
-        i, j = 2 * ends[s, 0], 2 * ends[s, 1]
-        d[2 * s] = x[i] - x[j]
-        d[2 * s + 1] = x[i + 1] - x[j + 1]
-        if damped:
+    if damped:  # two gather loops: with the test inside, numba's steps took 1.1 x as long
+        for s in range(n):
+            i, j = 2 * ends[s, 0], 2 * ends[s, 1]
+            d[2 * s] = x[i] - x[j]
+            d[2 * s + 1] = x[i + 1] - x[j + 1]
             dv[2 * s] = v[i] - v[j]
             dv[2 * s + 1] = v[i + 1] - v[j + 1]
+    else:
+        for s in range(n):
+            i, j = 2 * ends[s, 0], 2 * ends[s, 1]
+            d[2 * s] = x[i] - x[j]
+            d[2 * s + 1] = x[i + 1] - x[j + 1]
     if damped:
         for s in range(n):
             dx, dy = d[2 * s], d[2 * s + 1]
