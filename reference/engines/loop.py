@@ -1,9 +1,10 @@
 """What the compiled engines (numba, native) share: a kernel that runs whole steps in one loop.
 
-A step: the gradient starts as minus simple gravity's m (fx, fy); the springs' differences are
-gathered, their coefficients computed in a loop of packed square roots and divisions, and each
-push added to both ends (scenes small enough for hypot, and gravitational pairs, do all three
-in one loop); one pass over the state entries adds drag and integrates. Sums round in another order
+A step: the gradient starts as minus simple gravity's m (fx, fy); the springs' (x, y)
+differences are gathered, their coefficients computed in a loop of packed square roots and
+divisions, and each push added to both ends (scenes small enough for hypot, and gravitational
+pairs, do all three in one loop); one pass over the state entries adds drag and integrates,
+moving every position and putting the fixed ones back. Sums round in another order
 than the numpy path's (which adds every i-side push before any j-side one), so results agree
 with it to rounding, far below the oracle's 1e-10.
 """

@@ -33,9 +33,9 @@ FUSED_MAX_SPRINGS = 5000
 # below about 1,000 springs its two passes per band cost more calls than they save
 LATTICE_MIN_SPRINGS = 1000
 LATTICE_MIN_SHARE = 0.9  # of the springs in bands; the rest goes through SpringForce's gather
-# native runs numba's loop at numba's speed with no start-up cost (loading one small library), so
-# where it is built it takes every scene above floats' size: 0.05-0.07 x numpy per step at 180
-# springs, 0.24-0.25 at 1,984, 0.30-0.34 at 19,800.
+# native runs numba's loop (faster: GCC packs it better) with no start-up cost (loading one small
+# library), so where it is built it takes every scene above floats' size: 0.033 x numpy per step
+# at 180 springs, 0.15 at 1,984, 0.25-0.26 at 19,800 (2026-12-18, benchmarks/engine_speed.py).
 EXPLICIT = ("explicit-euler", "symplectic-euler")
 
 
