@@ -17,7 +17,8 @@ other work hits every path alike, and reported as medians:
    cost per step, and numba's break-even; sun-earth's ``auto`` is the tiny run, whose process
    never imports numpy (reference.tiny_run), beside ``floats``, the same step in the numpy process;
 3. start-up: the interpreter, ``import numpy``, ``import numba``, the command line's imports,
-   and parsing the 2.3 MB cloth scene.
+   and parsing the 2.3 MB cloth scene;
+4. the issue's targets beside this run's figures, met or not.
 
 Nothing is compared with a stored figure: every ratio is between paths timed in this run.
 """
@@ -132,7 +133,8 @@ def table(headers: list[str], rows: list[list[str]]) -> None:
         print("  " + "  ".join(v.ljust(w) if i == 0 else v.rjust(w) for i, (v, w) in enumerate(zip(r, widths))))
 
 
-def section_steps(sizes, rounds: int) -> None:
+def section_steps(sizes, rounds: int) -> dict[str, dict[str, float]]:
+    """Prints section 1; returns each size's seconds per step by engine."""
     from massspring.reference.components import REFERENCE, build_scene
     from massspring.reference.engines import choose
 
@@ -142,11 +144,12 @@ def section_steps(sizes, rounds: int) -> None:
     widths = [9, 7, 26, 9, 7, 5, 8]
     print("  " + "  ".join(h.ljust(w) if i == 0 else h.rjust(w) for i, (h, w) in enumerate(zip(headers, widths))))
     print("  " + "  ".join("-" * w for w in widths))
+    measured = {}
     for size in sizes:
         rows = []
         spec = scene_spec(size)
         engines = [e for e in engines_here() if e != "floats" or spec.num_particles <= FLOATS_MAX_PARTICLES]
-        per_step = time_size(spec, engines, rounds)
+        per_step = measured[size] = time_size(spec, engines, rounds)
         auto = choose(build_scene(spec), spec.integrator, 1000, REFERENCE, False)
         for e in engines:
             ratio = per_step[e] / per_step["numpy"]
@@ -159,6 +162,7 @@ def section_steps(sizes, rounds: int) -> None:
     print("  (x C++ <= 1.0 is as fast as the course tool; peak MiB: tracemalloc peak of building the scene and "
           "its engine and 3 steps)")
     print()
+    return measured
 
 
 _LAUNCHER = ("import resource, subprocess, sys, time\n"
@@ -182,7 +186,8 @@ def simulate_argv(path: str, engine: str) -> list[str]:
     return [sys.executable, "-m", "massspring.reference.cli", "simulate", path, "--engine", engine, "--no-progress"]
 
 
-def section_process(rounds: int) -> None:
+def section_process(rounds: int) -> dict[tuple[str, str], float]:
+    """Prints section 2; returns the median seconds by (scene label, engine)."""
     from massspring.reference.cloth import cloth_xml
     from massspring.reference.package import assets
 
@@ -234,6 +239,7 @@ def section_process(rounds: int) -> None:
         print(f"  numba's break-even against {base} on this cloth: {even:,.0f} steps = {even * 19800:.2e} "
               "spring-steps (reference.engines.select.NUMBA_SPRING_STEPS)")
     print()
+    return {(label, engine): median[n] for n, (label, _, engine, _) in enumerate(jobs)}
 
 
 SIMULATE_PARSER = "from massspring.reference.cli import build_parser; build_parser(only_simulate=True)"
@@ -274,6 +280,37 @@ def section_startup(rounds: int) -> None:
     print()
 
 
+def section_targets(steps: dict[str, dict[str, float]], processes: dict[tuple[str, str], float]) -> None:
+    """The issue's targets beside this run's figures (x C++ implied from FOSSSIM.md's ratios)."""
+    rows = []
+
+    def row(what: str, value: float, unit: str, target: float) -> None:
+        rows.append([what, f"{value:.2f}{unit}", f"<= {target:g}{unit}", "met" if value <= target else "not met"])
+
+    cloth = steps.get("10,000")
+    if cloth:
+        numpy_only = min((e for e in cloth if e in ("numpy", "fused", "lattice")), key=cloth.get)
+        row(f"cloth per step, numpy alone ({numpy_only})", cloth[numpy_only] / cloth["numpy"] / CPP_PER_STEP, " x C++", 1.0)
+        compiled = [e for e in ("native", "numba") if e in cloth]
+        if compiled:
+            row(f"cloth per step, compiled ({compiled[0]})", cloth[compiled[0]] / cloth["numpy"] / CPP_PER_STEP,
+                " x C++", 0.6)
+    if "sun-earth" in steps:
+        row("sun-earth per step (floats)", steps["sun-earth"]["floats"] * 1e6, " us", 2)
+    for n, target in ((1000, 1.2), (5000, 0.8)):
+        label = f"cloth 100x100, {n} steps"
+        if (label, "auto") in processes:
+            row(f"cloth whole process, {n} steps (auto)",
+                processes[label, "auto"] / processes[label, "numpy"] / CPP_PROCESS[n], " x C++", target)
+    if ("sun-earth, 4000 steps", "auto") in processes:
+        row("sun-earth whole process (auto)", processes["sun-earth, 4000 steps", "auto"], " s", 0.12)
+    if rows:
+        print("4. the issue's targets (x C++ implied from FOSSSIM.md's side-by-side ratios; the C++ tool itself "
+              "is not run here)")
+        table(["figure", "this run", "target", ""], rows)
+        print()
+
+
 def header() -> None:
     import platform
 
@@ -292,11 +329,13 @@ def main(args) -> int:
     started = time.perf_counter()
     header()
     rounds = 3 if args.quick else args.rounds
+    steps, processes = {}, {}
     if not args.only_process:
-        section_steps(args.sizes or (QUICK_SIZES if args.quick else list(SIZES)), rounds)
+        steps = section_steps(args.sizes or (QUICK_SIZES if args.quick else list(SIZES)), rounds)
     if not (args.quick or args.no_process):
-        section_process(max(3, rounds // 2 + 1))
+        processes = section_process(max(3, rounds // 2 + 1))
         section_startup(max(3, rounds // 2 + 1))
+    section_targets(steps, processes)
     load = " ".join(f"{x:.2f}" for x in os.getloadavg()) if hasattr(os, "getloadavg") else "n/a"
     print(f"load average at the end {load}; {time.perf_counter() - started:.0f} s")
     return 0
