@@ -20,13 +20,13 @@ ENGINES = ("auto", "numpy", "floats", "fused", "lattice", "numba", "native")
 # by side on damped cloths: floats / fused = 0.26 at 13 springs, 0.69 at 31, 1.03 at 49).
 FLOAT_FORCES = 40
 FLOAT_PARTICLES = 64
-# numba costs about 1 s more start-up than numpy (importing it and loading its disk cache) and
-# takes about a third of numpy's time per step and half of lattice's. On the 19,800-spring cloth,
-# whole processes at 1000 and 5000 steps put its break-even at 2,500-2,800 steps against numpy
-# and fused (5e7 spring-steps), 5,800 against lattice (1.1e8); benchmarks/engine_speed.py
-# prints both, measured side by side on a quiet machine.
+# numba costs 0.7-0.8 s more start-up than numpy (importing it and loading its disk cache) and
+# takes about a third of numpy's time per step and 0.62 of lattice's. On the 19,800-spring cloth,
+# whole processes at 1000 and 5000 steps put its break-even at 2,650-2,800 steps against fused
+# (5e7 spring-steps), 8,700-9,350 against lattice (1.7-1.85e8; 2026-12-18, two runs of
+# benchmarks/engine_speed.py, which prints both, measured side by side).
 NUMBA_SPRING_STEPS = 5e7
-NUMBA_OVER_LATTICE = 1.1e8
+NUMBA_OVER_LATTICE = 1.8e8
 # fused / numpy per step, side by side: 0.92 at 180 and 1,984 springs, 1.05-1.09 at 19,800, 1.05-1.20 at 199,080
 FUSED_MAX_SPRINGS = 5000
 # lattice / numpy per step: 0.79-0.95 at 1,984 springs, 0.52-0.59 at 19,800, 0.47-0.53 at 199,080 (grid cloths);

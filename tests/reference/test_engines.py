@@ -235,7 +235,7 @@ def test_auto_picks_lattice_for_a_large_grid_cloth(monkeypatch):
     scene, _ = grid_cloth(24)  # 1,104 springs, all in two bands
     assert choose(scene, "symplectic-euler", 1000, REFERENCE, False) == "lattice"
     monkeypatch.setattr(select, "numba_available", lambda: True)  # numba only where it repays its start-up
-    assert choose(scene, "symplectic-euler", 90_000, REFERENCE, False) == "lattice"  # 9.9e7 < 1.1e8 spring-steps
+    assert choose(scene, "symplectic-euler", 150_000, REFERENCE, False) == "lattice"  # 1.66e8 < 1.8e8 spring-steps
     assert choose(scene, "symplectic-euler", 10**6, REFERENCE, False) == "numba"
 
 
