@@ -12,6 +12,7 @@ it takes nothing ``scene_file`` rejects or warns about and reads what it takes t
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 
 from massspring.reference.engines.floats import PlainForces
@@ -110,20 +111,30 @@ def read_tiny(path: str) -> TinyScene | None:
         return None
 
 
+# The XML declarations both parsers read alike: expat also takes version="2.0", which libxml2
+# rejects, and any encoding Python has a codec for (or raises on it: LookupError, ValueError)
+_DECLARATION = re.compile(rb"""<\?xml\s+version\s*=\s*(["'])1\.[01]\1"""
+                          rb"""(\s+encoding\s*=\s*(["'])(?i:utf-8|us-ascii|ascii|iso-8859-1|latin-1)\3)?"""
+                          rb"""(\s+standalone\s*=\s*(["'])(yes|no)\5)?\s*\?>""")
+
+
 def parse_plain(data: bytes) -> Collector | None:
     """The elements of plain XML, parsed by the standard library's expat: ASCII, no DOCTYPE (so no
-    entities), no namespaces, the subset where expat and lxml's libxml2 read a file alike (the
-    tests cross-check them on broken files). Anything else, and anything expat rejects, is None."""
+    entities), no namespaces, no XML declaration but a plain one, the subset where expat and
+    lxml's libxml2 read a file alike (the tests cross-check them on broken files). Anything else,
+    and anything expat rejects, is None."""
     from xml.parsers import expat
 
     if not data.isascii() or b"<!DOCTYPE" in data or b"xmlns" in data:
+        return None
+    if data.startswith(b"<?xml") and not _DECLARATION.match(data):
         return None
     collector = Collector()
     parser = expat.ParserCreate()
     parser.StartElementHandler, parser.EndElementHandler = collector.start, collector.end
     try:
         parser.Parse(data, True)
-    except expat.ExpatError:
+    except (expat.ExpatError, LookupError, ValueError):  # the last two: an encoding it has no codec for
         return None
     return collector if collector.root == "scene" else None
 

@@ -43,7 +43,7 @@ cdef extern from *:
        compiler turns into packed square roots and divisions; the scatter. d and dv hold each
        spring's (dx, dy) and (dvx, dvy) side by side, so the gathers and the scatter subtract
        and add each (x, y) pair in one packed operation (the scatter's loads come before its
-       stores so that GCC sees the pairs): 0.7 x the time of separate dx and dy arrays.
+       stores so that GCC sees the pairs): 0.73-0.83 x the step with separate dx and dy arrays.
        target_clones builds it twice, for AVX2 and for any x86-64, and the loader picks one for
        the CPU (packed AVX2 square roots took 0.9 x the one-loop step's time; baseline SSE2 ones
        saved nothing). Every build gives the same bits: IEEE operations are exact whether packed
@@ -101,10 +101,10 @@ cdef extern from *:
         }
     }
 
-    /* One pass over the state entries: drag, then the integrator, as simulation.py's Euler steps
-       do them. Every position moves; a fixed entry's is put back afterwards. That keeps the loop
-       free of branches, so packed (0.55 x the time of skipping fixed entries inside it), and
-       gives the same bits as not moving it. */
+    /* One pass over the state entries: drag, then the Euler update of v and x. Every position
+       moves and a fixed entry's is put back afterwards: the loop has no branch, so it is packed
+       (the step took 0.92-0.95 x the time of skipping fixed entries inside the loop), and the
+       bits are those of not moving it. */
     #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
     __attribute__((target_clones("avx2", "default")))
     #endif

@@ -102,3 +102,17 @@ def test_the_bundled_script_tags_are_known_without_importing_the_scripts():
     bundled = {tag for tag, fn in scripting._SCRIPTS.items() if fn.__module__.startswith("massspring.reference.scripts")}
     assert bundled == set(scripting.BUNDLED_TAGS)
     assert all(scripting.may_have_script(tag) for tag in bundled)
+
+
+@pytest.mark.parametrize("declaration, status, says", [
+    ('<?xml version="2.0"?>', 2, "Unsupported version '2.0'"),
+    ('<?xml version="1.0" encoding="bogus"?>', 2, "Unsupported encoding: bogus"),
+    ('<?xml version="1.0" encoding="shift_jis"?>', 0, "")])
+def test_a_declaration_expat_reads_otherwise_gets_the_full_paths_answer(capsys, tmp_path, declaration, status, says):
+    """expat raised on these encodings (a traceback) and took version 2.0, which scene_file rejects."""
+    path = tmp_path / "declared.xml"
+    path.write_bytes(declaration.encode() + b"\n" + SUN_EARTH.read_bytes())
+    got, out, err = simulate(capsys, ["simulate", path, "--no-progress"])
+    assert got == status and says in err and "Traceback" not in err
+    if status == 0:
+        assert "engine      floats" in out

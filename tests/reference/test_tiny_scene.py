@@ -25,6 +25,7 @@ from ._helpers import ASSETS, BAD_SCENES, particle, scene_text
 
 BUNDLED = sorted(ASSETS.rglob("*.xml"))
 SMALL = [p for p in BUNDLED if p.stat().st_size < 3000]  # the scenes the breakage test starts from
+SUN_EARTH_BYTES = (ASSETS / "GravityTests" / "test00symplectic.xml").read_bytes()
 
 
 def assert_read_alike(tiny, spec) -> None:
@@ -180,7 +181,8 @@ def test_a_broken_tiny_scene_is_taken_only_if_scene_file_reads_it_cleanly(tmp_pa
 # XML-level breakage, where expat (tiny_scene) and libxml2 (scene_file) must agree on what a file says
 PIECES = [b"<", b">", b"&", b'"', b"'", b"=", b"/", b" ", b"\t", b"\n", b"\r", b"&#9;", b"&#10;", b"&amp;", b"&lt;",
           b"&bogus;", b"<!-- c -->", b"<?pi x?>", b"<![CDATA[x]]>", b' xmlns="u"', b"\xc3\xa9", b"\x00",
-          b"<!DOCTYPE scene>", b'<?xml version="1.0" encoding="UTF-8"?>', b"<a/>", b"</scene>", b"e5", b"-"]
+          b"<!DOCTYPE scene>", b'<?xml version="1.0" encoding="UTF-8"?>', b'<?xml version="2.0"?>',
+          b'<?xml version="1.0" encoding="bogus"?>', b"<a/>", b"</scene>", b"e5", b"-"]
 
 
 @st.composite
@@ -204,6 +206,35 @@ def test_a_garbled_file_is_taken_only_if_scene_file_reads_it_cleanly_to_the_same
         return
     event("taken")
     assert_read_alike(tiny, parse_scene(data, path))  # raises if scene_file rejects it
+
+
+DECLARATIONS = ['<?xml version="1.0"?>', "<?xml version='1.1' encoding='UTF-8'?>",
+                '<?xml version="1.0" encoding="us-ascii" standalone="yes"?>', '<?xml version="2.0"?>',
+                '<?xml version="1.0" encoding="bogus"?>', '<?xml version="1.0" encoding="shift_jis"?>',
+                '<?xml version="1.0" encoding="koi8-u"?>', '<?xml version="1.0" encoding="UTF-16"?>',
+                '<?xml version="1.0" encoding="cp500"?>', '<?xml  version="1.0"  ?>', '<?xml version="1.0" ?><?xml?>']
+
+
+@pytest.mark.parametrize("declaration", DECLARATIONS)
+def test_a_declaration_is_taken_only_where_scene_file_reads_the_scene(tmp_path, declaration):
+    """expat takes version="2.0", which libxml2 rejects, and raises on an encoding Python has
+    no codec for (bogus) or that is multi-byte (shift_jis): tiny_scene must decline all such files."""
+    data = declaration.encode() + b"\n" + SUN_EARTH_BYTES
+    tiny, path = read_tiny_of(tmp_path, data)  # never raises
+    try:
+        spec = parse_scene(data, path)
+    except SceneError:
+        assert tiny is None, "tiny_scene took a scene scene_file rejects"
+        return
+    if tiny is not None:
+        assert_read_alike(tiny, spec)
+    else:  # declined although scene_file reads it: only the unusual declarations
+        assert "1.0\"?>" not in declaration and "UTF-8" not in declaration and "us-ascii" not in declaration
+
+
+def test_the_plain_declarations_are_taken(tmp_path):
+    for declaration in DECLARATIONS[:3]:
+        assert read_tiny_of(tmp_path, declaration.encode() + b"\n" + SUN_EARTH_BYTES)[0] is not None, declaration
 
 
 def test_a_large_file_is_declined_unparsed(write_scene, monkeypatch):
