@@ -114,7 +114,7 @@ def read_tiny(path: str) -> TinyScene | None:
 # The XML declarations both parsers read alike: expat also takes version="2.0", which libxml2
 # rejects, and any encoding Python has a codec for (or raises on it: LookupError, ValueError)
 _DECLARATION = re.compile(rb"""<\?xml\s+version\s*=\s*(["'])1\.[01]\1"""
-                          rb"""(\s+encoding\s*=\s*(["'])(?i:utf-8|us-ascii|ascii|iso-8859-1|latin-1)\3)?"""
+                          rb"""(\s+encoding\s*=\s*(["'])(?i:utf-8|us-ascii|ascii|iso-8859-1)\3)?"""
                           rb"""(\s+standalone\s*=\s*(["'])(yes|no)\5)?\s*\?>""")
 
 

@@ -211,7 +211,7 @@ def test_a_garbled_file_is_taken_only_if_scene_file_reads_it_cleanly_to_the_same
 DECLARATIONS = ['<?xml version="1.0"?>', "<?xml version='1.1' encoding='UTF-8'?>",
                 '<?xml version="1.0" encoding="us-ascii" standalone="yes"?>', '<?xml version="2.0"?>',
                 '<?xml version="1.0" encoding="bogus"?>', '<?xml version="1.0" encoding="shift_jis"?>',
-                '<?xml version="1.0" encoding="koi8-u"?>', '<?xml version="1.0" encoding="UTF-16"?>',
+                '<?xml version="1.0" encoding="koi8-u"?>', '<?xml version="1.0" encoding="latin-1"?>', '<?xml version="1.0" encoding="UTF-16"?>',
                 '<?xml version="1.0" encoding="cp500"?>', '<?xml  version="1.0"  ?>', '<?xml version="1.0" ?><?xml?>']
 
 
