@@ -121,18 +121,18 @@ def step_source(forces: PlainForces, symplectic: bool) -> tuple[str, tuple]:
     velocity = [f"v{a} = v{a} + g{a} * {inverse[a]} * h" for a in range(n2)]  # fixed: + 0 (or NaN, as numpy)
     position = [f"x{a} = x{a} + v{a} * dt" for a in range(n2) if a not in forces.fixed_dofs]
     update = velocity + position if symplectic else position + velocity
-    xs = ", ".join(f"x{a}" for a in range(n2))
-    vs = ", ".join(f"v{a}" for a in range(n2))
-    lines = [f"def advance(count, dt, constants, {xs}, {vs}):",
+    xs = "".join(f"x{a}, " for a in range(n2))  # "" for a scene without particles
+    vs = "".join(f"v{a}, " for a in range(n2))
+    lines = [f"def advance(count, dt, constants, {xs}{vs}):",
              f"    {', '.join(names)}{',' if len(names) == 1 else ''} = constants" if names else "    pass",
              "    h = -dt",
              "    for n in range(count):",
              "        try:",
              *(f"            {line}" for line in body or ["pass"]),
              "        except ZeroDivisionError:",
-             f"            return n, ({xs},), ({vs},)",
+             f"            return n, ({xs}), ({vs})",
              *(f"        {line}" for line in update),
-             f"    return count, ({xs},), ({vs},)"]
+             f"    return count, ({xs}), ({vs})"]
     return "\n".join(lines) + "\n", tuple(values)
 
 

@@ -21,7 +21,7 @@ from massspring.reference.simulation import (RunSettings, SimulationBlowUp, make
                                              simulate_spec)
 from massspring.reference.solution.spring_force import SpringForce
 
-from ._helpers import ASSETS, MemoryWriter, scene_of, particle
+from ._helpers import ASSETS, MemoryWriter, particle, scene_of, spec_of
 
 EVERY_SCENE = sorted(ASSETS.rglob("*.xml"))
 IDS = [str(p.relative_to(ASSETS)) for p in EVERY_SCENE]
@@ -324,6 +324,15 @@ def test_native_unbuilt_says_how_to_get_it(monkeypatch):
     with pytest.raises(EngineError, match="C compiler"):
         choose(scene, "symplectic-euler", 10, REFERENCE, False, "native")
     assert choose(scene, "symplectic-euler", 10, REFERENCE, False) in ("floats", "fused")
+
+
+@pytest.mark.parametrize("engine", ["numpy", *ENGINES])
+def test_a_scene_without_particles_runs_on_every_engine(engine):
+    """scene_file reads it (with a warning); floats wrote "def advance(count, dt, constants, , ):"."""
+    spec = spec_of('<integrator type="symplectic-euler" dt="0.1"/>', '<duration time="1"/>')
+    assert spec.warnings and spec.num_particles == 0
+    x, v, failure = trajectory(spec, settings_for(spec), engine)
+    assert failure is None and x.shape == v.shape == (11, 0)
 
 
 @pytest.mark.parametrize("integrator", ["symplectic-euler", "explicit-euler"])
