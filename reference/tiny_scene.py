@@ -112,7 +112,8 @@ def read_tiny(path: str) -> TinyScene | None:
 
 
 # The XML declarations both parsers read alike: expat also takes version="2.0", which libxml2
-# rejects, and any encoding Python has a codec for (or raises on it: LookupError, ValueError)
+# rejects, takes any encoding Python has a codec for, and raises LookupError or ValueError on
+# one it has none for or that is multi-byte
 _DECLARATION = re.compile(rb"""<\?xml\s+version\s*=\s*(["'])1\.[01]\1"""
                           rb"""(\s+encoding\s*=\s*(["'])(?i:utf-8|us-ascii|ascii|iso-8859-1)\3)?"""
                           rb"""(\s+standalone\s*=\s*(["'])(yes|no)\5)?\s*\?>""")
@@ -134,7 +135,7 @@ def parse_plain(data: bytes) -> Collector | None:
     parser.StartElementHandler, parser.EndElementHandler = collector.start, collector.end
     try:
         parser.Parse(data, True)
-    except (expat.ExpatError, LookupError, ValueError):  # the last two: an encoding it has no codec for
+    except expat.ExpatError:
         return None
     return collector if collector.root == "scene" else None
 

@@ -208,8 +208,9 @@ def test_a_garbled_file_is_taken_only_if_scene_file_reads_it_cleanly_to_the_same
     assert_read_alike(tiny, parse_scene(data, path))  # raises if scene_file rejects it
 
 
-DECLARATIONS = ['<?xml version="1.0"?>', "<?xml version='1.1' encoding='UTF-8'?>",
-                '<?xml version="1.0" encoding="us-ascii" standalone="yes"?>', '<?xml version="2.0"?>',
+PLAIN = ['<?xml version="1.0"?>', "<?xml version='1.1' encoding='UTF-8'?>",
+         '<?xml version="1.0" encoding="us-ascii" standalone="yes"?>']
+DECLARATIONS = [*PLAIN, '<?xml version="2.0"?>',
                 '<?xml version="1.0" encoding="bogus"?>', '<?xml version="1.0" encoding="shift_jis"?>',
                 '<?xml version="1.0" encoding="koi8-u"?>', '<?xml version="1.0" encoding="latin-1"?>', '<?xml version="1.0" encoding="UTF-16"?>',
                 '<?xml version="1.0" encoding="cp500"?>', '<?xml  version="1.0"  ?>', '<?xml version="1.0" ?><?xml?>']
@@ -228,13 +229,8 @@ def test_a_declaration_is_taken_only_where_scene_file_reads_the_scene(tmp_path, 
         return
     if tiny is not None:
         assert_read_alike(tiny, spec)
-    else:  # declined although scene_file reads it: only the unusual declarations
-        assert "1.0\"?>" not in declaration and "UTF-8" not in declaration and "us-ascii" not in declaration
-
-
-def test_the_plain_declarations_are_taken(tmp_path):
-    for declaration in DECLARATIONS[:3]:
-        assert read_tiny_of(tmp_path, declaration.encode() + b"\n" + SUN_EARTH_BYTES)[0] is not None, declaration
+    else:  # declined although scene_file reads it: only an unusual declaration
+        assert declaration not in PLAIN
 
 
 def test_a_large_file_is_declined_unparsed(write_scene, monkeypatch):
